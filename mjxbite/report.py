@@ -191,7 +191,7 @@ class _Grid:
     rows: np.ndarray  # values of params[0] (y axis)
     cols: np.ndarray  # values of params[1] (x axis)
     value: np.ndarray  # (len(rows), len(cols)); NaN where no ok data
-    n_any: np.ndarray  # trajectories per cell (any status)
+    n_any: np.ndarray  # simulated (not pending) trajectories per cell, any status
     note: str  # how the other parameters were reduced
 
 
@@ -211,7 +211,8 @@ def _grid(frame: pd.DataFrame, ok: pd.Series, params: tuple[str, str], metric: s
     okv = ok.to_numpy() & np.isfinite(vals)
     ia = np.searchsorted(rows, a[have])
     ib = np.searchsorted(cols, b[have])
-    np.add.at(n_any, (ia, ib), 1)
+    ran = (_status_names(frame) != "pending").to_numpy()[have]
+    np.add.at(n_any, (ia[ran], ib[ran]), 1)
     sel = okv[have]
     for i, j, v in zip(ia[sel], ib[sel], vals[have][sel], strict=True):
         if not (v >= value[i, j]):  # NaN-aware min
