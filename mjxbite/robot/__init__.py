@@ -1,0 +1,71 @@
+"""Robot arms as data (:class:`ArmDescription`), the MjSpec builder, and differential IK.
+
+``get_robot("xarm6")`` returns the UFACTORY xArm-6 description; ``build_arm_spec(desc)`` builds it.
+Another arm is another :class:`ArmDescription` added to :data:`ROBOTS`, not a code change.
+"""
+
+from __future__ import annotations
+
+from mjxbite.robot.control import servo_lag_s, servo_targets
+from mjxbite.robot.description import (
+    ArmDescription,
+    Inertial,
+    Joint,
+    Link,
+    Primitive,
+    actuator_ids,
+    build_arm_spec,
+    joint_qpos_adr,
+    quat_from_rpy,
+)
+from mjxbite.robot.ik import (
+    chain_joint_ids,
+    home_configuration,
+    pose_errors,
+    solve_batch,
+    solve_joint_trajectory,
+)
+from mjxbite.robot.xarm6 import XARM6
+
+#: Known arms by name.
+ROBOTS: dict[str, ArmDescription] = {XARM6.name: XARM6}
+
+
+class UnknownRobotError(KeyError):
+    """Raised by :func:`get_robot` for a name not in :data:`ROBOTS`."""
+
+    def __str__(self) -> str:  # KeyError's str() would repr() the message
+        return str(self.args[0]) if self.args else ""
+
+
+def get_robot(name: str) -> ArmDescription:
+    """The registered :class:`ArmDescription` called ``name`` (case-sensitive)."""
+    try:
+        return ROBOTS[name]
+    except KeyError:
+        known = ", ".join(sorted(ROBOTS))
+        raise UnknownRobotError(f"unknown robot {name!r}; known robots: {known}") from None
+
+
+__all__ = [
+    "ROBOTS",
+    "XARM6",
+    "ArmDescription",
+    "Inertial",
+    "Joint",
+    "Link",
+    "Primitive",
+    "UnknownRobotError",
+    "actuator_ids",
+    "build_arm_spec",
+    "chain_joint_ids",
+    "get_robot",
+    "home_configuration",
+    "joint_qpos_adr",
+    "pose_errors",
+    "quat_from_rpy",
+    "servo_lag_s",
+    "servo_targets",
+    "solve_batch",
+    "solve_joint_trajectory",
+]
