@@ -165,6 +165,24 @@ def test_collision_off_by_default_and_on_request():
     assert (model.geom_contype == 4).all() and (model.geom_conaffinity == 4).all()
 
 
+def test_attach_tool_spec_at_flange_site():
+    """The recommended way: build the tool as its own spec and attach it at the flange site."""
+    arm = build_arm_spec(XARM6)
+    tool = mujoco.MjSpec()
+    spoon = tool.worldbody.add_body(name="spoon")
+    spoon.gravcomp = 1.0  # the controller knows its payload
+    spoon.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, 0.15], size=[0.004, 0, 0], mass=0.04
+    )
+    spoon.add_site(name="tip", pos=[0, 0, 0.15])
+    arm.attach(tool, site=arm.site("flange"), prefix="spoon_")
+    model = arm.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    np.testing.assert_allclose(data.site("spoon_tip").xpos, FLANGE_AT_ZERO - [0, 0, 0.15], atol=1e-5)
+    assert model.body("spoon_spoon").parentid[0] == model.body(XARM6.flange_body).id
+
+
 def test_unknown_robot_lists_known_names():
     assert get_robot("xarm6") is XARM6
     with pytest.raises(KeyError) as info:
