@@ -841,8 +841,9 @@ def write_report_from_file(
 ) -> ReportSummary:
     """Read a results file with :mod:`mjxbite.store` and write its report (see :func:`write_report`).
 
-    Only the traces of the plotted trajectories are read. Raises FileNotFoundError for a missing file;
-    the store's own errors (``mjxbite.store.StoreError``, OSError) pass through.
+    Only the traces of the plotted trajectories are read (the store's frame index is the trajectory
+    number, which is also the trace row). Raises FileNotFoundError for a missing file; the store's own
+    errors (``mjxbite.store.StoreError``, OSError) pass through.
     """
     path = Path(path)
     if not path.is_file():
@@ -857,8 +858,13 @@ def write_report_from_file(
     if chosen:
         labels = sorted({idx for _, idx in chosen}, key=lambda lb: frame.index.get_loc(lb))
         positions = np.array([frame.index.get_loc(lb) for lb in labels], dtype=np.int64)
-        traces = store.load_traces(path, fields=["force_mean_n", "phase"], index=positions)
-        trace_index = labels
+        for fields in (["force_mean_n", "phase"], ["force_mean_n"]):
+            try:  # a store made with custom trace fields may lack phase (or force_mean_n)
+                traces = store.load_traces(path, fields=fields, index=positions)
+            except store.StoreError:
+                continue
+            trace_index = labels
+            break
     return write_report(
         frame,
         traces,
@@ -894,7 +900,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--top", type=int, default=10, help="rows in the top / bottom ranking tables")
     args = parser.parse_args(argv)
     if not args.results.is_file():
-        print(f"mjxbite.report: error: cannot read {args.results}: no such file", file=sys.stderr)
+        why = "is a folder, not a results file" if args.results.is_dir() else "no such file"
+        print(f"mjxbite.report: error: cannot read {args.results}: {why}", file=sys.stderr)
         return 2
     try:
         summary = write_report_from_file(

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from mjxbite import report
-from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Phase
+from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, TRACE_FIELDS, Phase
 
 ALPHAS = [80.0, 90.0, 100.0, 110.0]
 DEPTHS = [50.0, 60.0, 70.0, 80.0, 90.0, 100.0]
@@ -251,3 +251,62 @@ def test_cli_unreadable_file_exits_2(tmp_path):
     )
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_report_from_store_file(tmp_path):
+    store = pytest.importorskip("mjxbite.store")
+    frame = make_frame()
+    traces = make_traces(frame)
+    params = frame[list(PARAMETER_NAMES)].to_numpy()
+    n = len(frame)
+    path = tmp_path / "results.h5"
+    full = {name: np.zeros((n, NSTEP, *shape), dtype=dtype) for name, (shape, dtype) in TRACE_FIELDS.items()}
+    full.update(traces)
+    status = np.full(n, 1, dtype=np.int8)  # Status.OK
+    best = int(frame["total_force_n"].idxmin())
+    status[best] = 3  # DIVERGED: the true minimum must not be reported
+    done = np.arange(n - 2)  # the last two stay pending
+    with store.SweepStore.create(
+        path,
+        params=params,
+        nstep=NSTEP,
+        dt=DT,
+        config_text="[sweep]\n",
+        provenance={"engine": "cpu"},
+        durable=False,
+    ) as st:
+        st.write_batch(
+            done,
+            {k: v[done] for k, v in full.items()},
+            {m: frame[m].to_numpy()[done] for m in METRIC_NAMES},
+            status[done],
+            np.where(status[done] == 3, 30, -1).astype(np.int64),
+            ["energy blow-up" if s == 3 else "" for s in status[done]],
+        )
+        st.finalize()
+    s = report.write_report_from_file(path, tmp_path / "rep")
+    second = frame.drop(index=[best, n - 2, n - 1])["total_force_n"].idxmin()
+    assert s.best_by_total["index"] == second
+    assert s.n_total == n and s.n_ok == n - 3 and s.n_unstable == 1
+    assert s.counts_by_status["pending"] == 2
+    assert is_png_with_content(tmp_path / "rep" / "force_over_time.png")
+    page = (tmp_path / "rep" / "index.html").read_text()
+    assert "cpu" in page and "heatmap_entry_total.png" in page
+
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mjxbite.report",
+            str(path),
+            "--out",
+            str(tmp_path / "cli"),
+            "--threshold",
+            "3",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[1],
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "cli" / "index.md").exists()
