@@ -539,7 +539,7 @@ class SweepStore:
                         dtype=dtype,
                         chunks=(1, steps, *shape),
                         compression="gzip",
-                        compression_opts=4,
+                        compression_opts=1,
                         shuffle=True,
                         fillvalue=_fill_value(dtype),
                     )

@@ -467,3 +467,17 @@ def test_kill_minus_nine_never_loses_done_rows(tmp_path):
     for name in {entry[4] for entry in log}:  # done rows are never lost
         progress = [entry[5] for entry in log if entry[4] == name]
         assert progress == sorted(progress), log
+
+
+def test_readers_see_committed_batches_while_a_writer_runs(tmp_path):
+    seed, n, nstep = 5, 60, 200
+    path = tmp_path / "live.h5"
+    proc = _launch(path, seed, n, nstep, 2)
+    assert proc.stdout.readline().strip() == "ready"
+    seen = []
+    while proc.poll() is None:
+        seen.append(_check_after_crash(path, seed, nstep, n))  # load + load_traces mid-run
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 0, err
+    print(f"\n{len(seen)} reads while writing, done counts {sorted(set(seen))[:5]}...")
+    assert seen == sorted(seen) and _check_after_crash(path, seed, nstep, n) == n
