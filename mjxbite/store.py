@@ -506,8 +506,10 @@ class SweepStore:
                     f"{path}: provenance[{key!r}] = {value!r} conflicts with the store's {own[key]!r}"
                 )
 
+        existed = os.path.exists(path + JOURNAL_SUFFIX)  # a dead writer's journal: keep it if we fail
         jfd = cls._acquire(path)
         tmp = None
+        replaced = False
         try:
             fd, tmp = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".", suffix=".tmp")
             os.close(fd)
@@ -547,7 +549,7 @@ class SweepStore:
                 with open(tmp, "rb+") as fh:
                     os.fsync(fh.fileno())
             os.replace(tmp, path)
-            tmp = None
+            tmp, replaced = None, True
             if durable:
                 cls._fsync_dir(folder)
             store = cls(path, jfd, durable=durable)
@@ -560,7 +562,7 @@ class SweepStore:
             if tmp is not None:
                 with contextlib.suppress(OSError):
                     os.unlink(tmp)
-            cls._release(path + JOURNAL_SUFFIX, jfd)
+            cls._release(path + JOURNAL_SUFFIX, jfd, unlink=not existed or replaced)
             if isinstance(exc, StoreError):
                 raise
             if isinstance(exc, OSError | ValueError | RuntimeError | TypeError):
