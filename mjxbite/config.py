@@ -1,0 +1,936 @@
+"""Typed, validated sweep configuration: TOML in (``tomllib``), frozen dataclasses out, errors that name the key.
+
+A sweep config is one small frozen dataclass per section (``HeadConfig``, ``SceneConfig``,
+``TimingConfig``, ``GridConfig``, ``RunConfig``) inside a :class:`SweepConfig`. Every field is checked on
+construction, whether the value came from a file, from :func:`with_overrides` or from Python, and every
+problem is a :class:`ConfigError` of one line that names the file, the key path and what is wrong::
+
+    sweeps/x.toml: unknown key 'scene.timestp_s' (did you mean 'timestep_s'?)
+
+``docs/sweeps.md`` ("Config reference") lists every key. Entry points: :func:`load_config`,
+:func:`parse_config`, :func:`default_config`, :func:`config_to_toml` (canonical text, round-trips),
+:func:`config_hash`, :func:`with_overrides`, :func:`expand_variants`.
+
+This module imports only the standard library, numpy and :mod:`mjxbite.trajectory` (plus
+:mod:`mjxbite.robot`, lazily, to check a robot name against its registry).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import hashlib
+import itertools
+import math
+import re
+import tomllib
+import typing
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mjxbite.schema import PARAMETER_NAMES
+from mjxbite.trajectory import TrajectoryTiming, validate_parameters
+
+__all__ = [
+    "DEFAULT_GRID",
+    "ENGINE_NAMES",
+    "GRID_MODES",
+    "INTEGRATORS",
+    "MATERIAL_CONVENTIONS",
+    "SCENE_TIERS",
+    "SECTIONS",
+    "SOLVERS",
+    "ConfigError",
+    "GridConfig",
+    "HeadConfig",
+    "RunConfig",
+    "SceneConfig",
+    "SweepConfig",
+    "TimingConfig",
+    "Variant",
+    "config_hash",
+    "config_to_dict",
+    "config_to_toml",
+    "default_config",
+    "effective_material",
+    "expand_variants",
+    "load_config",
+    "parse_config",
+    "parse_override",
+    "with_overrides",
+]
+
+
+class ConfigError(ValueError):
+    """A bad configuration: one line naming the source (file), the key path and the problem.
+
+    ``source`` is the file (or ``"<string>"``, ``"<overrides>"``), ``key`` the dotted key path (``None`` for
+    problems of the whole file, e.g. TOML syntax) and ``problem`` the message without the source.
+    """
+
+    def __init__(self, problem: str, *, key: str | None = None, source: str | None = None) -> None:
+        self.problem = problem
+        self.key = key
+        self.source = source
+        super().__init__(f"{source}: {problem}" if source else problem)
+
+    def with_source(self, source: str) -> ConfigError:
+        """The same error attributed to ``source`` (kept if it already has one)."""
+        if self.source is not None:
+            return self
+        return ConfigError(self.problem, key=self.key, source=source)
+
+
+# --------------------------------------------------------------------------------------------------------
+# Registries: the valid names of every choice. Other modules (scene, engines) key their own registries by
+# these names; a new engine or tier is a new entry here and there, not an if-chain.
+
+#: Engines: "auto" picks the fastest available (``mjxbite.engines``), the others force one.
+ENGINE_NAMES: tuple[str, ...] = ("auto", "cpu", "mjx", "warp")
+#: Scene tiers: spoon as a mocap body, spoon on the simulated arm, or a rigid (non-soft) head.
+SCENE_TIERS: tuple[str, ...] = ("mocap", "arm", "rigid")
+SOLVERS: tuple[str, ...] = ("CG", "Newton")
+INTEGRATORS: tuple[str, ...] = ("discrete", "Euler", "implicitfast")
+
+
+def _mujoco4_material(young: float, poisson: float) -> tuple[float, float]:
+    return float(young), float(poisson)
+
+
+def _mujoco3_material(young: float, poisson: float) -> tuple[float, float]:
+    # MuJoCo 3.x built the flex stiffness from mu and 2*lambda of the given pair; MuJoCo 4.x from mu and
+    # lambda. The 4.x pair with the same behaviour has mu' = mu and lambda' = 2 lambda.
+    mu = young / (2.0 * (1.0 + poisson))
+    lam = 2.0 * young * poisson / ((1.0 + poisson) * (1.0 - 2.0 * poisson))
+    return mu * (3.0 * lam + 2.0 * mu) / (lam + mu), lam / (2.0 * (lam + mu))
+
+
+#: Material conventions: name -> converter from a (young, poisson) pair in that convention to MuJoCo 4.x.
+MATERIAL_CONVENTIONS: dict[str, Callable[[float, float], tuple[float, float]]] = {
+    "mujoco4": _mujoco4_material,
+    "mujoco3": _mujoco3_material,
+}
+
+
+def effective_material(young: float, poisson: float, convention: str) -> tuple[float, float]:
+    """The MuJoCo 4.x (young, poisson) pair that behaves like ``(young, poisson)`` in ``convention``.
+
+    MuJoCo 3.x used twice the Lame lambda, so a 3.x pair maps to the 4.x pair with the same mu and twice
+    the lambda: the paper's (5e4, 0.4) in 3.x is about (5.159e4, 0.4444) in 4.x. "mujoco4" is the identity.
+    """
+    if convention not in MATERIAL_CONVENTIONS:
+        raise ConfigError(
+            f"unknown material convention {convention!r}; valid: {', '.join(MATERIAL_CONVENTIONS)}",
+            key="head.material_convention",
+        )
+    if not 0.0 < poisson < 0.5:
+        raise ConfigError(f"poisson {poisson:g} is out of range (0, 0.5)", key="head.poisson")
+    return MATERIAL_CONVENTIONS[convention](young, poisson)
+
+
+def _robot_names() -> tuple[str, ...]:
+    from mjxbite.robot import ROBOTS  # lazy: the robot package imports MuJoCo
+
+    return tuple(sorted(ROBOTS))
+
+
+# --------------------------------------------------------------------------------------------------------
+# Field checks. Each field carries a _Spec in its metadata; __post_init__ of every section runs them.
+
+
+@dataclass(frozen=True)
+class _Spec:
+    lo: float | None = None  # lower bound
+    hi: float | None = None  # upper bound
+    lo_open: bool = False  # lower bound excluded
+    hi_open: bool = False
+    choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None
+    nonempty: bool = False
+
+
+def _f(default: Any, **spec: Any) -> Any:
+    return field(default=default, metadata={"spec": _Spec(**spec)})
+
+
+def _show(value: Any) -> str:
+    """A value as it would be written in TOML (strings in double quotes, floats shortest)."""
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return f"{value:g}" if math.isfinite(value) and value == float(f"{value:g}") else repr(value)
+    if isinstance(value, tuple):
+        return "(" + ", ".join(_show(v) for v in value) + ")"
+    if isinstance(value, list):
+        return "[" + ", ".join(_show(v) for v in value) + "]"
+    return repr(value)
+
+
+_TYPE_NAMES = {int: "int", float: "float", str: "str", bool: "bool", dict: "table", list: "array"}
+
+
+def _type_name(value: Any) -> str:
+    for t, n in _TYPE_NAMES.items():
+        if type(value) is t:
+            return n
+    if isinstance(value, tuple):
+        return "array"
+    return type(value).__name__
+
+
+def _wrong_type(key: str, expected: str, value: Any) -> ConfigError:
+    return ConfigError(
+        f"wrong type for '{key}': expected {expected}, got {_type_name(value)} ({_show(value)})", key=key
+    )
+
+
+def _interval(spec: _Spec) -> str:
+    lo = "-inf" if spec.lo is None else f"{spec.lo:g}"
+    hi = "inf" if spec.hi is None else f"{spec.hi:g}"
+    left = "(" if spec.lo is None or spec.lo_open else "["
+    right = ")" if spec.hi is None or spec.hi_open else "]"
+    return f"{left}{lo}, {hi}{right}"
+
+
+def _check_range(key: str, value: float, spec: _Spec) -> None:
+    if not math.isfinite(value):
+        raise ConfigError(f"'{key}' value {_show(value)} is not finite", key=key)
+    bad_lo = spec.lo is not None and (value <= spec.lo if spec.lo_open else value < spec.lo)
+    bad_hi = spec.hi is not None and (value >= spec.hi if spec.hi_open else value > spec.hi)
+    if bad_lo or bad_hi:
+        raise ConfigError(f"'{key}' value {_show(value)} is out of range {_interval(spec)}", key=key)
+
+
+def _suggest(word: str, options: typing.Iterable[str]) -> str:
+    options = list(options)
+    lowered = {o.lower(): o for o in options}
+    match = difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)
+    return f" (did you mean '{lowered[match[0]]}'?)" if match else ""
+
+
+def _check_value(key: str, value: Any, typ: Any, spec: _Spec) -> Any:
+    """Check one scalar field and return it normalised (an int given for a float becomes a float)."""
+    if typ is bool:
+        if type(value) is not bool:
+            raise _wrong_type(key, "bool", value)
+        return value
+    if typ is int:
+        if type(value) is not int:
+            raise _wrong_type(key, "int", value)
+        _check_range(key, value, spec)
+        return value
+    if typ is float:
+        if type(value) not in (int, float):
+            raise _wrong_type(key, "float", value)
+        value = float(value)
+        _check_range(key, value, spec)
+        return value
+    if typ is str:
+        if type(value) is not str:
+            raise _wrong_type(key, "str", value)
+        if spec.nonempty and not value.strip():
+            raise ConfigError(f"'{key}' must not be empty", key=key)
+        if spec.choices is not None:
+            choices = spec.choices() if callable(spec.choices) else spec.choices
+            if value not in choices:
+                valid = ", ".join(_show(c) for c in choices)
+                raise ConfigError(
+                    f"'{key}' must be one of {valid}; got {_show(value)}{_suggest(value, choices)}", key=key
+                )
+        return value
+    raise TypeError(f"no check for type {typ!r} of {key}")  # pragma: no cover - programming error
+
+
+def _validate_fields(obj: Any, section: str) -> None:
+    hints = typing.get_type_hints(type(obj))
+    for f in fields(obj):
+        spec = f.metadata.get("spec")
+        if spec is None:
+            continue
+        value = _check_value(f"{section}.{f.name}", getattr(obj, f.name), hints[f.name], spec)
+        object.__setattr__(obj, f.name, value)
+
+
+# --------------------------------------------------------------------------------------------------------
+# Sections.
+
+
+@dataclass(frozen=True)
+class HeadConfig:
+    """The soft head: which mesh, how fine, its material and the skin-to-skull tendons (paper II-A, II-C).
+
+    ``young_pa`` / ``poisson`` are read in ``material_convention``; :meth:`effective_material` gives the
+    MuJoCo 4.x pair to put in the flexcomp. The defaults are the paper's numbers, which were MuJoCo 3.x
+    numbers, hence ``"mujoco3"``. Tendon defaults are starting points for the head builder to tune.
+    """
+
+    source: str = _f("default", nonempty=True)  # "default" = procedural head, else a built head folder
+    vertices: int = _f(342, lo=50, hi=100_000)  # surface vertices after simplification (paper: 342)
+    young_pa: float = _f(5e4, lo=0.0, lo_open=True)
+    poisson: float = _f(0.4, lo=0.0, hi=0.5, lo_open=True, hi_open=True)
+    mass_kg: float = _f(5.0, lo=0.0, lo_open=True)  # spread evenly over the vertices (paper: 5 kg)
+    material_convention: str = _f("mujoco3", choices=tuple(MATERIAL_CONVENTIONS))
+    tendon_stiffness: float = _f(1000.0, lo=0.0)  # N/m per skin-skull tendon
+    tendon_damping: float = _f(5.0, lo=0.0)  # N s/m per tendon
+    tendon_max_stretch_m: float = _f(0.005, lo=0.0, lo_open=True)  # allowed stretch before the limit
+
+    def __post_init__(self) -> None:
+        _validate_fields(self, "head")
+
+    def effective_material(self) -> tuple[float, float]:
+        """(young_pa, poisson) for MuJoCo 4.x."""
+        return effective_material(self.young_pa, self.poisson, self.material_convention)
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    """Scene tier, robot and MuJoCo options shared by every world of the sweep."""
+
+    tier: str = _f("mocap", choices=SCENE_TIERS)
+    robot: str = _f("xarm6", choices=_robot_names)  # a name in mjxbite.robot.ROBOTS (used by tier "arm")
+    timestep_s: float = _f(1e-3, lo=0.0, hi=0.01, lo_open=True)
+    solver: str = _f("CG", choices=SOLVERS)  # Newton gave NaN with elastic flex on MuJoCo Warp 4.0.0
+    iterations: int = _f(50, lo=1)
+    tolerance: float = _f(1e-8, lo=0.0, hi=1.0, hi_open=True)
+    integrator: str = _f("discrete", choices=INTEGRATORS)
+    gravity: bool = _f(True)
+    contact_slots: int = _f(32, lo=1, hi=4096)  # per-step contact readout slots of the contact sensor
+
+    def __post_init__(self) -> None:
+        _validate_fields(self, "scene")
+        if self.integrator == "implicitfast" and self.tier != "rigid":
+            raise ConfigError(
+                "'scene.integrator' \"implicitfast\" does not integrate flex elasticity in MuJoCo 4; "
+                'use "discrete" (or "Euler" with a small timestep) for a soft head, or tier "rigid"',
+                key="scene.integrator",
+            )
+
+
+def _timing_post_init(self: Any) -> None:
+    _validate_fields(self, "timing")
+    try:
+        self.to_timing()
+    except ValueError as exc:  # TrajectoryTiming owns the rules; name the key it complains about
+        msg = str(exc)
+        m = re.search(r"TrajectoryTiming\.(\w+)", msg)
+        key = f"timing.{m.group(1)}" if m else "timing"
+        raise ConfigError(
+            f"invalid '{key}': {msg.replace('TrajectoryTiming.', 'timing.')}", key=key
+        ) from None
+
+
+def _to_timing(self: Any) -> TrajectoryTiming:
+    """The :class:`mjxbite.trajectory.TrajectoryTiming` these values describe."""
+    return TrajectoryTiming(**{f.name: getattr(self, f.name) for f in fields(self)})
+
+
+def _make_timing_config() -> type:
+    hints = typing.get_type_hints(TrajectoryTiming)
+    specs = [
+        (f.name, hints[f.name], field(default=f.default, metadata={"spec": _Spec()}))
+        for f in fields(TrajectoryTiming)
+    ]
+    cls = dataclasses.make_dataclass(
+        "TimingConfig",
+        specs,
+        frozen=True,
+        namespace={"__post_init__": _timing_post_init, "to_timing": _to_timing},
+    )
+    cls.__module__ = __name__
+    cls.__doc__ = (
+        "Speeds and holds of the planned trajectories: the fields of mjxbite.trajectory.TrajectoryTiming, "
+        "generated from it (same names, defaults and rules). ``to_timing()`` returns the TrajectoryTiming."
+    )
+    return cls
+
+
+#: The ``[timing]`` section, generated from :class:`TrajectoryTiming` (its fields, defaults and checks).
+TimingConfig = _make_timing_config()
+
+#: Per-parameter bounds of grid values: angles in the open (0, 180) deg of the planner; depths >= 0 and
+#: <= 300 mm (past any mouth: catches unit slips; the head's own cavity limit is the planner's check).
+_PARAM_SPECS: dict[str, _Spec] = {
+    "entry_angle_deg": _Spec(lo=0.0, hi=180.0, lo_open=True, hi_open=True),
+    "insertion_depth_mm": _Spec(lo=0.0, hi=300.0),
+    "exit_angle_deg": _Spec(lo=0.0, hi=180.0, lo_open=True, hi_open=True),
+    "exit_depth_mm": _Spec(lo=0.0, hi=300.0),
+}
+GRID_MODES: tuple[str, ...] = ("product", "zip")
+_MAX_AXIS_VALUES = 10_000
+_RANGE_KEYS = ("start", "stop", "step")
+
+
+@dataclass(frozen=True)
+class GridConfig:
+    """The bite parameters to simulate.
+
+    Axes (one per ``schema.PARAMETER_NAMES``) are tuples of values or ``None``; ``mode`` "product" takes
+    their full factorial product (first axis slowest), "zip" pairs equal-length axes element-wise.
+    ``explicit_points`` (TOML ``[[grid.points]]``) are (alpha, d, beta, e) rows appended after the axes'
+    points. Either all four axes
+    are given or none; at least one point overall; no point twice.
+    """
+
+    mode: str = _f("product", choices=GRID_MODES)
+    entry_angle_deg: tuple[float, ...] | None = None
+    insertion_depth_mm: tuple[float, ...] | None = None
+    exit_angle_deg: tuple[float, ...] | None = None
+    exit_depth_mm: tuple[float, ...] | None = None
+    explicit_points: tuple[tuple[float, float, float, float], ...] = ()  # TOML: [[grid.points]]
+
+    def __post_init__(self) -> None:
+        _validate_fields(self, "grid")
+        axes = {}
+        for name in PARAMETER_NAMES:
+            raw = getattr(self, name)
+            if raw is not None:
+                axes[name] = _axis_values(f"grid.{name}", raw)
+                object.__setattr__(self, name, axes[name])
+        pts = _points_values("grid.points", self.explicit_points)
+        object.__setattr__(self, "explicit_points", pts)
+        if not axes and not pts:
+            raise ConfigError("grid is empty", key="grid")
+        if axes:
+            missing = [n for n in PARAMETER_NAMES if n not in axes]
+            if missing:
+                raise ConfigError(
+                    f"'grid.{missing[0]}' is missing: give all four axes ({', '.join(PARAMETER_NAMES)}) "
+                    "or use [[grid.points]] only",
+                    key=f"grid.{missing[0]}",
+                )
+            empty = [n for n in PARAMETER_NAMES if not axes[n]]
+            if empty:
+                raise ConfigError(f"grid is empty: 'grid.{empty[0]}' has no values", key=f"grid.{empty[0]}")
+            if self.mode == "zip":
+                lengths = {n: len(v) for n, v in axes.items()}
+                if len(set(lengths.values())) > 1:
+                    shown = ", ".join(f"{n}={k}" for n, k in lengths.items())
+                    raise ConfigError(
+                        f"'grid.mode' \"zip\" needs axes of equal length; got {shown}", key="grid"
+                    )
+        arr = self.points()
+        try:
+            validate_parameters(arr)
+        except ValueError as exc:
+            msg = str(exc)
+            m = re.match(r"params\[(\d+)\]: ", msg)
+            row = arr[int(m.group(1))] if m else arr[0]
+            raise ConfigError(
+                f"invalid grid point {_show(tuple(float(v) for v in row))}: {msg[m.end() if m else 0 :]}",
+                key="grid",
+            ) from None
+        _, first, counts = np.unique(arr, axis=0, return_index=True, return_counts=True)
+        if (counts > 1).any():
+            row = arr[first[counts > 1].min()]
+            raise ConfigError(f"grid lists the point {_show(tuple(float(v) for v in row))} twice", key="grid")
+
+    def points(self) -> np.ndarray:
+        """Every point of the grid, (N, 4) float64 in ``schema.PARAMETER_NAMES`` order."""
+        rows: list[tuple[float, ...]] = []
+        if self.entry_angle_deg is not None:
+            axes = [getattr(self, n) for n in PARAMETER_NAMES]
+            rows.extend(itertools.product(*axes) if self.mode == "product" else zip(*axes, strict=True))
+        rows.extend(self.explicit_points)
+        return np.array(rows, dtype=np.float64).reshape(-1, len(PARAMETER_NAMES))
+
+    @property
+    def n_points(self) -> int:
+        return int(self.points().shape[0])
+
+
+def _axis_values(key: str, raw: Any) -> tuple[float, ...]:
+    """An axis given as a list of numbers or a {start, stop, step} table (stop included)."""
+    spec = _PARAM_SPECS[key.split(".")[-1]]
+    if isinstance(raw, Mapping):
+        unknown = [k for k in raw if k not in _RANGE_KEYS]
+        if unknown:
+            raise ConfigError(
+                f"unknown key '{key}.{unknown[0]}'{_suggest(unknown[0], _RANGE_KEYS)}; a range is "
+                "{start, stop, step}",
+                key=f"{key}.{unknown[0]}",
+            )
+        for k in _RANGE_KEYS:
+            if k not in raw:
+                raise ConfigError(
+                    f"'{key}' range is missing '{k}' (a range is {{start, stop, step}})", key=key
+                )
+        start, stop, step = (_check_value(f"{key}.{k}", raw[k], float, _Spec()) for k in _RANGE_KEYS)
+        if step <= 0:
+            raise ConfigError(f"'{key}.step' value {_show(step)} must be > 0", key=f"{key}.step")
+        if stop < start:
+            raise ConfigError(
+                f"'{key}' range stop {_show(stop)} is below start {_show(start)}", key=f"{key}.stop"
+            )
+        n = math.floor((stop - start) / step + 1e-9) + 1
+        if n > _MAX_AXIS_VALUES:
+            raise ConfigError(f"'{key}' range has {n} values; the limit is {_MAX_AXIS_VALUES}", key=key)
+        values = [round(start + i * step, 9) for i in range(n)]
+    elif isinstance(raw, list | tuple):
+        values = list(raw)
+        for v in values:
+            if type(v) not in (int, float):
+                raise _wrong_type(key, "array of numbers", v)
+    else:
+        raise _wrong_type(key, "array of numbers or {start, stop, step} table", raw)
+    out = []
+    for v in values:
+        v = float(v)
+        if not math.isfinite(v) or not _in_range(v, spec):
+            raise ConfigError(f"'{key}' value {_show(v)} is out of range {_interval(spec)}", key=key)
+        out.append(v)
+    if len(set(out)) != len(out):
+        dup = next(v for v in out if out.count(v) > 1)
+        raise ConfigError(f"'{key}' lists {_show(dup)} twice", key=key)
+    return tuple(out)
+
+
+def _in_range(v: float, spec: _Spec) -> bool:
+    try:
+        _check_range("", v, spec)
+    except ConfigError:
+        return False
+    return True
+
+
+def _points_values(key: str, raw: Any) -> tuple[tuple[float, float, float, float], ...]:
+    """Explicit points: tables with the four parameter names (TOML) or 4-sequences (Python)."""
+    if not isinstance(raw, list | tuple):
+        raise _wrong_type(key, "array of tables", raw)
+    out = []
+    for i, p in enumerate(raw):
+        k = f"{key}[{i}]"
+        if isinstance(p, Mapping):
+            unknown = [n for n in p if n not in PARAMETER_NAMES]
+            if unknown:
+                raise ConfigError(
+                    f"unknown key '{k}.{unknown[0]}'{_suggest(unknown[0], PARAMETER_NAMES)}",
+                    key=f"{k}.{unknown[0]}",
+                )
+            missing = [n for n in PARAMETER_NAMES if n not in p]
+            if missing:
+                raise ConfigError(f"'{k}' is missing '{missing[0]}'", key=f"{k}.{missing[0]}")
+            values = [p[n] for n in PARAMETER_NAMES]
+        elif isinstance(p, list | tuple) and len(p) == len(PARAMETER_NAMES):
+            values = list(p)
+        else:
+            raise _wrong_type(k, f"table with {', '.join(PARAMETER_NAMES)}", p)
+        row = []
+        for name, v in zip(PARAMETER_NAMES, values, strict=True):
+            kk = f"{k}.{name}"
+            if type(v) not in (int, float):
+                raise _wrong_type(kk, "float", v)
+            v = float(v)
+            if not math.isfinite(v) or not _in_range(v, _PARAM_SPECS[name]):
+                raise ConfigError(
+                    f"'{kk}' value {_show(v)} is out of range {_interval(_PARAM_SPECS[name])}", key=kk
+                )
+            row.append(v)
+        out.append(tuple(row))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """How the sweep runs: engine, batching, CPU threads, seed."""
+
+    engine: str = _f("auto", choices=ENGINE_NAMES)
+    batch_size: int = _f(0, lo=0)  # trajectories per batch; 0 = all at once
+    workers: int = _f(0, lo=0)  # CPU-engine threads; 0 = all cores
+    seed: int = _f(0, lo=0)
+
+    def __post_init__(self) -> None:
+        _validate_fields(self, "run")
+
+
+#: Section name -> dataclass. The TOML tables, the dict form and the override keys all follow this.
+SECTIONS: dict[str, type] = {
+    "head": HeadConfig,
+    "scene": SceneConfig,
+    "timing": TimingConfig,
+    "grid": GridConfig,
+    "run": RunConfig,
+}
+#: Python field names whose TOML key differs.
+_TOML_KEY = {("grid", "explicit_points"): "points"}
+_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+
+
+def _toml_keys(section: str) -> dict[str, str]:
+    """TOML key -> field name for a section."""
+    return {_TOML_KEY.get((section, f.name), f.name): f.name for f in fields(SECTIONS[section])}
+
+
+def _check_name(key: str, value: Any) -> str:
+    if type(value) is not str:
+        raise _wrong_type(key, "str", value)
+    if not _NAME_RE.fullmatch(value):
+        raise ConfigError(
+            f"'{key}' {_show(value)} must be letters, digits, '_', '-' or '.' (it names output files)",
+            key=key,
+        )
+    return value
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A named set of dotted overrides (``"head.young_pa" = 5e5``) applied on top of the base config."""
+
+    name: str
+    description: str = ""
+    overrides: tuple[tuple[str, Any], ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_name("variants.name", self.name)
+        if type(self.description) is not str:
+            raise _wrong_type("variants.description", "str", self.description)
+        if not self.overrides:
+            raise ConfigError(f"variant {_show(self.name)} overrides nothing", key="variants")
+        object.__setattr__(self, "overrides", tuple((str(k), v) for k, v in self.overrides))
+
+
+#: The grid that ``default_config()`` and a file without ``[grid]`` use: alpha 80/90/100 x d 60/70/80 at
+#: the paper's optimal exit (beta 90, e 10), 9 trajectories around the paper's optimum (90, 70, 90, 10).
+DEFAULT_GRID = GridConfig(
+    entry_angle_deg=(80.0, 90.0, 100.0),
+    insertion_depth_mm=(60.0, 70.0, 80.0),
+    exit_angle_deg=(90.0,),
+    exit_depth_mm=(10.0,),
+)
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    """One sweep: a head, a scene, a timing, a grid of bite parameters and how to run it.
+
+    ``variants`` are named override sets; :func:`expand_variants` turns the config into one config per
+    variant (the base first). Every field is validated on construction.
+    """
+
+    name: str = "default"
+    description: str = ""
+    head: HeadConfig = field(default_factory=HeadConfig)
+    scene: SceneConfig = field(default_factory=SceneConfig)
+    timing: TimingConfig = field(default_factory=TimingConfig)  # type: ignore[valid-type]
+    grid: GridConfig = DEFAULT_GRID
+    run: RunConfig = field(default_factory=RunConfig)
+    variants: tuple[Variant, ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_name("name", self.name)
+        if type(self.description) is not str:
+            raise _wrong_type("description", "str", self.description)
+        for sec, cls in SECTIONS.items():
+            if not isinstance(getattr(self, sec), cls):
+                raise _wrong_type(sec, cls.__name__, getattr(self, sec))
+        variants = tuple(self.variants)
+        object.__setattr__(self, "variants", variants)
+        seen: set[str] = set()
+        for i, v in enumerate(variants):
+            if not isinstance(v, Variant):
+                raise _wrong_type(f"variants[{i}]", "Variant", v)
+            if v.name in seen:
+                raise ConfigError(
+                    f"'variants[{i}].name' {_show(v.name)} is used twice", key=f"variants[{i}].name"
+                )
+            seen.add(v.name)
+        if variants:  # each variant must give a valid config; store its values normalised
+            base = dataclasses.replace(self, variants=())
+            object.__setattr__(
+                self, "variants", tuple(_normalise_variant(base, i, v) for i, v in enumerate(variants))
+            )
+
+    def points(self) -> np.ndarray:
+        """The grid's (N, 4) points, ``schema.PARAMETER_NAMES`` order."""
+        return self.grid.points()
+
+
+def _normalise_variant(base: SweepConfig, index: int, variant: Variant) -> Variant:
+    label = f"variants[{index}] {_show(variant.name)}"
+    raw = config_to_dict(base)
+    try:
+        for key, value in variant.overrides:
+            _split_override_key(key, sections_only=True)
+            _set_override(raw, key, value)
+        derived = _from_dict(raw, default_name=base.name)
+    except ConfigError as exc:
+        raise ConfigError(f"{label}: {exc.problem}", key=exc.key, source=exc.source) from None
+    out = []
+    for key, _ in variant.overrides:
+        section, toml_key = key.split(".")
+        value = getattr(getattr(derived, section), _toml_keys(section)[toml_key])
+        out.append((key, value))
+    return dataclasses.replace(variant, overrides=tuple(out))
+
+
+def _split_override_key(key: str, sections_only: bool = False) -> tuple[str, str | None]:
+    parts = key.split(".")
+    if len(parts) == 1 and not sections_only and key in ("name", "description"):
+        return key, None
+    top = ("name", "description", *SECTIONS) if not sections_only else tuple(SECTIONS)
+    if parts[0] not in SECTIONS or len(parts) != 2:
+        if parts[0] in SECTIONS and len(parts) > 2:
+            raise ConfigError(f"unknown key '{key}'", key=key)
+        raise ConfigError(f"unknown key '{key}'{_suggest(parts[0], top)}", key=key)
+    keys = _toml_keys(parts[0])
+    if parts[1] not in keys:
+        raise ConfigError(f"unknown key '{key}'{_suggest(parts[1], keys)}", key=key)
+    return parts[0], parts[1]
+
+
+def _set_override(raw: dict[str, Any], key: str, value: Any) -> None:
+    section, sub = _split_override_key(key)
+    if sub is None:
+        raw[section] = value
+    else:
+        raw.setdefault(section, {})[sub] = value
+
+
+# --------------------------------------------------------------------------------------------------------
+# dict <-> config
+
+
+def _section_from_table(section: str, table: Any) -> Any:
+    if not isinstance(table, Mapping):
+        raise _wrong_type(section, "table", table)
+    keys = _toml_keys(section)
+    kwargs = {}
+    for k, v in table.items():
+        if k not in keys:
+            raise ConfigError(f"unknown key '{section}.{k}'{_suggest(k, keys)}", key=f"{section}.{k}")
+        kwargs[keys[k]] = v
+    return SECTIONS[section](**kwargs)
+
+
+def _flatten_variant(index: int, table: Any) -> Variant:
+    key = f"variants[{index}]"
+    if not isinstance(table, Mapping):
+        raise _wrong_type(key, "table", table)
+    if "name" not in table:
+        raise ConfigError(f"'{key}' is missing 'name'", key=f"{key}.name")
+    name = _check_name(f"{key}.name", table["name"])
+    description = table.get("description", "")
+    if type(description) is not str:
+        raise _wrong_type(f"{key}.description", "str", description)
+    overrides: list[tuple[str, Any]] = []
+    for k, v in table.items():
+        if k in ("name", "description"):
+            continue
+        if k in SECTIONS and isinstance(v, Mapping):  # unquoted dotted keys: head.young_pa = 5e5
+            overrides.extend((f"{k}.{sk}", sv) for sk, sv in v.items())
+        else:
+            overrides.append((k, v))
+    if not overrides:
+        raise ConfigError(f"'{key}' {_show(name)} overrides nothing", key=key)
+    return Variant(name=name, description=description, overrides=tuple(overrides))
+
+
+_TOP_KEYS = ("name", "description", *SECTIONS, "variants")
+
+
+def _from_dict(data: Mapping[str, Any], default_name: str = "default") -> SweepConfig:
+    for k in data:
+        if k not in _TOP_KEYS:
+            raise ConfigError(f"unknown key '{k}'{_suggest(k, _TOP_KEYS)}", key=k)
+    kwargs: dict[str, Any] = {
+        "name": _check_name("name", data.get("name", default_name)),
+        "description": data.get("description", ""),
+    }
+    for section in SECTIONS:
+        if section in data:
+            kwargs[section] = _section_from_table(section, data[section])
+    raw_variants = data.get("variants", [])
+    if not isinstance(raw_variants, list | tuple):
+        raise _wrong_type("variants", "array of tables", raw_variants)
+    kwargs["variants"] = tuple(
+        v if isinstance(v, Variant) else _flatten_variant(i, v) for i, v in enumerate(raw_variants)
+    )
+    return SweepConfig(**kwargs)
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, tuple | list):
+        return [_plain(v) for v in value]
+    return value
+
+
+def config_to_dict(cfg: SweepConfig) -> dict[str, Any]:
+    """The config as plain TOML-shaped data (what ``tomllib`` would return for its canonical text)."""
+    out: dict[str, Any] = {"name": cfg.name, "description": cfg.description}
+    for section in SECTIONS:
+        obj = getattr(cfg, section)
+        table: dict[str, Any] = {}
+        for f in fields(obj):
+            value = getattr(obj, f.name)
+            if value is None:
+                continue
+            if section == "grid" and f.name == "explicit_points":
+                if value:
+                    table["points"] = [dict(zip(PARAMETER_NAMES, p, strict=True)) for p in value]
+                continue
+            table[f.name] = _plain(value)
+        out[section] = table
+    if cfg.variants:
+        out["variants"] = []
+        for v in cfg.variants:
+            vt: dict[str, Any] = {"name": v.name}
+            if v.description:
+                vt["description"] = v.description
+            for k, val in v.overrides:
+                if k == "grid.points":
+                    val = [dict(zip(PARAMETER_NAMES, p, strict=True)) for p in val]
+                vt[k] = _plain(val)
+            out["variants"].append(vt)
+    return out
+
+
+# --------------------------------------------------------------------------------------------------------
+# TOML text
+
+
+def _toml_str(s: str) -> str:
+    out = []
+    for ch in s:
+        if ch == "\\":
+            out.append("\\\\")
+        elif ch == '"':
+            out.append('\\"')
+        elif ch == "\n":
+            out.append("\\n")
+        elif ch == "\t":
+            out.append("\\t")
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append(f"\\u{ord(ch):04x}")
+        else:
+            out.append(ch)
+    return '"' + "".join(out) + '"'
+
+
+def _toml_key(k: str) -> str:
+    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else _toml_str(k)
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        return repr(v)  # shortest round-trip form; always has '.' or 'e' (inf/nan are rejected earlier)
+    if isinstance(v, str):
+        return _toml_str(v)
+    if isinstance(v, list | tuple):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, Mapping):
+        return "{" + ", ".join(f"{_toml_key(k)} = {_toml_value(x)}" for k, x in v.items()) + "}"
+    raise TypeError(f"cannot write {type(v).__name__} to TOML")  # pragma: no cover
+
+
+def config_to_toml(cfg: SweepConfig) -> str:
+    """Canonical TOML text of ``cfg``: every key, in field order, values normalised (ranges expanded).
+
+    ``parse_config(config_to_toml(cfg)) == cfg``; equal configs give identical text, hence one hash.
+    """
+    d = config_to_dict(cfg)
+    lines = [f"name = {_toml_value(d['name'])}", f"description = {_toml_value(d['description'])}"]
+    for section in SECTIONS:
+        lines += ["", f"[{section}]"]
+        table = d[section]
+        lines += [f"{_toml_key(k)} = {_toml_value(v)}" for k, v in table.items() if k != "points"]
+        for p in table.get("points", []):
+            lines += ["", "[[grid.points]]"] + [f"{k} = {_toml_value(v)}" for k, v in p.items()]
+    for vt in d.get("variants", []):
+        lines += ["", "[[variants]]"] + [f"{_toml_key(k)} = {_toml_value(v)}" for k, v in vt.items()]
+    return "\n".join(lines) + "\n"
+
+
+def config_hash(cfg: SweepConfig) -> str:
+    """sha256 (hex) of :func:`config_to_toml`: equal configs, however written, hash equal."""
+    return hashlib.sha256(config_to_toml(cfg).encode("utf-8")).hexdigest()
+
+
+def parse_config(text: str, source: str = "<string>", *, default_name: str = "default") -> SweepConfig:
+    """Parse TOML text into a validated :class:`SweepConfig`; errors are ``ConfigError`` naming ``source``."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"invalid TOML: {exc}", source=source) from None
+    try:
+        return _from_dict(data, default_name=default_name)
+    except ConfigError as exc:
+        raise exc.with_source(source) from None
+
+
+def load_config(path: str | Path) -> SweepConfig:
+    """Load and validate a sweep config file; ``name`` defaults to the file's stem."""
+    p = Path(path)
+    try:
+        text = p.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise ConfigError("no such config file", source=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"not UTF-8 text ({exc.reason} at byte {exc.start})", source=str(path)) from None
+    return parse_config(text, source=str(path), default_name=p.stem)
+
+
+def default_config() -> SweepConfig:
+    """What ``python -m mjxbite.sweep`` runs without a config (``sweeps/default.toml`` holds the same)."""
+    return SweepConfig(
+        name="default",
+        description="Small sweep around the paper's optimum (alpha 90, d 70, beta 90, e 10): "
+        "alpha 80/90/100 x d 60/70/80 at beta 90, e 10; 9 trajectories on the 342-vertex head.",
+    )
+
+
+def with_overrides(
+    cfg: SweepConfig, overrides: Mapping[str, Any] | None = None, /, **dotted: Any
+) -> SweepConfig:
+    """A copy of ``cfg`` with dotted keys replaced and everything re-validated.
+
+    ``with_overrides(cfg, {"run.engine": "cpu", "run.batch_size": 8})`` (dotted keys are not Python
+    identifiers, so pass a mapping or ``**{...}``). Keys are ``name``, ``description`` or
+    ``<section>.<key>`` with the TOML key names; a grid axis takes a list or a {start, stop, step} table.
+    Errors are ``ConfigError`` with source ``<overrides>``.
+    """
+    raw = config_to_dict(cfg)
+    items = {**(overrides or {}), **dotted}
+    try:
+        for key, value in items.items():
+            _set_override(raw, key, value)
+        return _from_dict(raw, default_name=cfg.name)
+    except ConfigError as exc:
+        raise exc.with_source("<overrides>") from None
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """``"run.batch_size=8"`` -> ``("run.batch_size", 8)``: the value is read as a TOML value, else a string."""
+    key, sep, value = text.partition("=")
+    key, value = key.strip(), value.strip()
+    if not sep or not key:
+        raise ConfigError(f"override {text!r} is not KEY=VALUE", source="<overrides>")
+    try:
+        return key, tomllib.loads(f"v = {value}")["v"]
+    except tomllib.TOMLDecodeError:
+        return key, value
+
+
+def expand_variants(cfg: SweepConfig) -> list[SweepConfig]:
+    """The base config followed by one config per variant (named ``<name>-<variant>``), none with variants.
+
+    A config without variants gives ``[cfg]``.
+    """
+    base = dataclasses.replace(cfg, variants=())
+    out = [base]
+    for v in cfg.variants:
+        desc = (
+            f"{cfg.description} Variant {v.name}: {v.description}".strip()
+            if v.description
+            else cfg.description
+        )
+        derived = with_overrides(base, dict(v.overrides))
+        out.append(dataclasses.replace(derived, name=f"{cfg.name}-{v.name}", description=desc))
+    return out
