@@ -213,21 +213,37 @@ def _suggest(word: str, options: typing.Iterable[str]) -> str:
     return f" (did you mean '{lowered[match[0]]}'?)" if match else ""
 
 
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+
+
+def _is_number(value: Any) -> bool:
+    return _is_int(value) or isinstance(value, float | np.floating)
+
+
+def _as_float(key: str, value: Any) -> float:
+    try:
+        return float(value)
+    except OverflowError:
+        raise ConfigError(f"'{key}' value {value} is too large for a float", key=key) from None
+
+
 def _check_value(key: str, value: Any, typ: Any, spec: _Spec) -> Any:
     """Check one scalar field and return it normalised (an int given for a float becomes a float)."""
     if typ is bool:
-        if type(value) is not bool:
+        if not isinstance(value, bool | np.bool_):
             raise _wrong_type(key, "bool", value)
-        return value
+        return bool(value)
     if typ is int:
-        if type(value) is not int:
+        if not _is_int(value):
             raise _wrong_type(key, "int", value)
+        value = int(value)
         _check_range(key, value, spec)
         return value
     if typ is float:
-        if type(value) not in (int, float):
+        if not _is_number(value):
             raise _wrong_type(key, "float", value)
-        value = float(value)
+        value = _as_float(key, value)
         _check_range(key, value, spec)
         return value
     if typ is str:
@@ -470,16 +486,16 @@ def _axis_values(key: str, raw: Any) -> tuple[float, ...]:
         if n > _MAX_AXIS_VALUES:
             raise ConfigError(f"'{key}' range has {n} values; the limit is {_MAX_AXIS_VALUES}", key=key)
         values = [round(start + i * step, 9) for i in range(n)]
-    elif isinstance(raw, list | tuple):
+    elif isinstance(raw, list | tuple) or (isinstance(raw, np.ndarray) and raw.ndim == 1):
         values = list(raw)
         for v in values:
-            if type(v) not in (int, float):
+            if not _is_number(v):
                 raise _wrong_type(key, "array of numbers", v)
     else:
         raise _wrong_type(key, "array of numbers or {start, stop, step} table", raw)
     out = []
     for v in values:
-        v = float(v)
+        v = _as_float(key, v)
         if not math.isfinite(v) or not _in_range(v, spec):
             raise ConfigError(f"'{key}' value {_show(v)} is out of range {_interval(spec)}", key=key)
         out.append(v)
@@ -499,6 +515,8 @@ def _in_range(v: float, spec: _Spec) -> bool:
 
 def _points_values(key: str, raw: Any) -> tuple[tuple[float, float, float, float], ...]:
     """Explicit points: tables with the four parameter names (TOML) or 4-sequences (Python)."""
+    if isinstance(raw, np.ndarray) and raw.ndim == 2:
+        raw = raw.tolist()
     if not isinstance(raw, list | tuple):
         raise _wrong_type(key, "array of tables", raw)
     out = []
@@ -522,9 +540,9 @@ def _points_values(key: str, raw: Any) -> tuple[tuple[float, float, float, float
         row = []
         for name, v in zip(PARAMETER_NAMES, values, strict=True):
             kk = f"{k}.{name}"
-            if type(v) not in (int, float):
+            if not _is_number(v):
                 raise _wrong_type(kk, "float", v)
-            v = float(v)
+            v = _as_float(kk, v)
             if not math.isfinite(v) or not _in_range(v, _PARAM_SPECS[name]):
                 raise ConfigError(
                     f"'{kk}' value {_show(v)} is out of range {_interval(_PARAM_SPECS[name])}", key=kk

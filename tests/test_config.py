@@ -424,3 +424,18 @@ def test_sections_are_frozen_and_validated_in_python():
     with pytest.raises(ConfigError, match="wrong type for 'head'"):
         SweepConfig(head=SceneConfig())  # type: ignore[arg-type]
     assert HeadConfig(young_pa=50000).young_pa == 5e4  # int accepted for a float, stored as float
+
+
+def test_numpy_values_are_accepted_and_normalised():
+    g = GridConfig(explicit_points=np.array([[90, 70, 90, 10.0]]))
+    assert g.explicit_points == ((90.0, 70.0, 90.0, 10.0),)
+    g = GridConfig(
+        entry_angle_deg=np.arange(80, 111, 10),
+        insertion_depth_mm=[70],
+        exit_angle_deg=[90],
+        exit_depth_mm=[10],
+    )
+    assert g.entry_angle_deg == (80.0, 90.0, 100.0, 110.0) and type(g.entry_angle_deg[0]) is float
+    cfg = with_overrides(default_config(), {"run.batch_size": np.int64(4)})
+    assert cfg.run.batch_size == 4 and type(cfg.run.batch_size) is int
+    assert parse_config(config_to_toml(cfg)) == cfg
