@@ -1,0 +1,233 @@
+"""Assemble the soft head: tet mesh -> flexcomp, rigid skull + mandible, skinning; write / load a head folder.
+
+A head folder holds ``head.xml`` (a self-contained MJCF that MuJoCo loads as is), ``head.json`` (counts,
+material, quality, landmarks, source hash) and ``surface.stl`` (the surface it was built from).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from mjxbite import __version__
+from mjxbite.head.skinning import TendonMaterial, add_tendons, detect_skull_contacts, injective_nearest
+from mjxbite.head.skull import SkullShape, add_skull, fit_skull
+from mjxbite.head.surface import HeadSurface, procedural_head
+from mjxbite.head.tetra import TetMesh, tet_quality, tetrahedralize
+
+__all__ = [
+    "FLEX_NAME",
+    "BuiltHead",
+    "HeadError",
+    "HeadOptions",
+    "SoftMaterial",
+    "build_head",
+    "default_head",
+    "load_head",
+    "write_head",
+]
+
+FLEX_NAME = "head"
+#: Collision bits: the soft head is bit 0; the skull moves to bit 1 after skinning so that it no longer
+#: touches the flex but still stops a spoon (teeth and bone are hard).
+HEAD_BITS = 1
+SKULL_BITS = 2
+
+
+class HeadError(ValueError):
+    """A head folder or build request that cannot be used; the message names the problem."""
+
+
+@dataclass(frozen=True)
+class SoftMaterial:
+    """Soft tissue, MuJoCo 4 convention (see docs/head-model.md for the MuJoCo 3.x conversion)."""
+
+    young_pa: float = 5e4
+    poisson: float = 0.4
+    mass_kg: float = 5.0
+    damping: float = 1e-3  # flex elasticity damping (s): mild, to bleed off element-scale ringing
+
+
+@dataclass(frozen=True)
+class HeadOptions:
+    """Everything that decides a head besides its surface."""
+
+    vertices: int = 342
+    material: SoftMaterial = SoftMaterial()
+    tendon: TendonMaterial = TendonMaterial()
+    skull: SkullShape | None = None  # None: the default layout fitted to the surface's extents
+    neck_anchor_m: float = 0.01  # vertices this close to the neck cut are tied to the skull (the spine)
+    lip_zone_depth_m: float = 0.012  # contacts in front of this depth count as lip contacts
+
+
+@dataclass
+class BuiltHead:
+    """A head ready to simulate: MJCF text plus the facts later stages need."""
+
+    xml: str
+    info: dict
+    surface: HeadSurface | None = None
+    tets: TetMesh | None = field(default=None, repr=False)
+
+    def spec(self) -> mujoco.MjSpec:
+        """A fresh MjSpec of the head, for a scene to add a spoon and a robot to."""
+        return mujoco.MjSpec.from_string(self.xml)
+
+    @property
+    def max_insertion_depth_mm(self) -> float:
+        return float(self.info["cavity_depth_mm"])
+
+
+def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
+    points = " ".join(f"{x:.7g}" for x in tets.vertices.ravel())
+    elements = " ".join(str(int(i)) for i in tets.tets.ravel())
+    return f"""<mujoco model="mjxbite_head">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" integrator="discrete" solver="CG" iterations="50" tolerance="1e-8"/>
+  <visual><global offwidth="1280" offheight="960"/></visual>
+  <worldbody>
+    <flexcomp name="{FLEX_NAME}" type="direct" dim="3" dof="full" radius="0.001" mass="{material.mass_kg}"
+              rgba="0.92 0.74 0.64 0.55" point="{points}" element="{elements}">
+      <elasticity young="{material.young_pa}" poisson="{material.poisson}" damping="{material.damping}"/>
+      <contact contype="{HEAD_BITS}" conaffinity="{HEAD_BITS}" condim="3" friction="0.5" selfcollide="none"/>
+      <edge equality="false"/>
+    </flexcomp>
+  </worldbody>
+</mujoco>"""
+
+
+def _lip_vertices(tets: TetMesh, mouth_half_width_m: float) -> tuple[list[int], list[int]]:
+    """The three boundary vertices nearest the mouth centre above and below it (for lip-gap checks)."""
+    v = tets.vertices
+    bnd = tets.boundary_vertices()
+    front = bnd[(v[bnd, 0] > -0.03) & (np.abs(v[bnd, 1]) < mouth_half_width_m)]
+    upper = front[v[front, 2] > 0]
+    lower = front[v[front, 2] < 0]
+    if len(upper) == 0 or len(lower) == 0:
+        raise HeadError("no surface vertices above and below the mouth: is the mouth landmark at the lips?")
+    upper = upper[np.argsort(v[upper, 2])][:3]
+    lower = lower[np.argsort(-v[lower, 2])][:3]
+    return [int(i) for i in upper], [int(i) for i in lower]
+
+
+def build_head(
+    surface: HeadSurface,
+    options: HeadOptions | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> BuiltHead:
+    """Tetrahedralise the surface, add the skull, skin it, and return the finished head."""
+    options = options or HeadOptions()
+    say = progress or (lambda _msg: None)
+    say(f"tetrahedralising to ~{options.vertices} vertices (fTetWild)")
+    tets = tetrahedralize(surface.mesh, options.vertices, progress=say)
+    quality = tet_quality(tets)
+    skull = options.skull or fit_skull(surface.mesh.extents)
+
+    spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
+    add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
+    model = spec.compile()
+    skull_bodies = {model.body("skull").id, model.body("mandible").id}
+    contacts, bodies = detect_skull_contacts(model, skull_bodies)
+    say(f"skinning: {len(contacts)} skull-flex contacts")
+
+    neck = np.where(tets.vertices[:, 2] < tets.vertices[:, 2].min() + options.neck_anchor_m)[0]
+    vertex_ids = injective_nearest(contacts, tets.vertices)
+    # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
+    extra = np.array([i for i in neck if i not in set(vertex_ids.tolist())], dtype=np.int64)
+    vertex_ids = np.concatenate([vertex_ids, extra])
+    bodies = np.concatenate([bodies, np.full(len(extra), model.body("skull").id)])
+    add_tendons(spec, model, FLEX_NAME, tets.vertices, vertex_ids, bodies, options.tendon)
+    for part in (*skull.upper, *skull.mandible):
+        geom = spec.geom(part.name)
+        geom.contype = SKULL_BITS
+        geom.conaffinity = SKULL_BITS
+    final = spec.compile()
+
+    upper, lower = _lip_vertices(tets, 0.5 * getattr(surface.cavity, "half_width_m", 0.025))
+    info = {
+        "mjxbite_version": __version__,
+        "mujoco_version": mujoco.__version__,
+        "source": surface.source,
+        "source_sha256": surface.source_sha256,
+        "nvertex": tets.nvert,
+        "ntet": len(tets.tets),
+        "ntendon": int(final.ntendon),
+        "ntendon_mandible": int(np.sum(bodies == model.body("mandible").id)),
+        "nskull_contacts": len(contacts),
+        "nneck_anchors": len(extra),
+        "nv": int(final.nv),
+        "material": asdict(options.material),
+        "tendon": asdict(options.tendon),
+        "quality": asdict(quality),
+        "rest_jaw_deg": surface.rest_jaw_deg,
+        "jaw_max_deg": skull.jaw.max_opening_deg,
+        "cavity_depth_mm": 1000.0 * surface.cavity.depth_m,
+        "lip_zone_depth_m": options.lip_zone_depth_m,
+        "upper_lip_vertices": upper,
+        "lower_lip_vertices": lower,
+        "extents_m": [float(x) for x in surface.mesh.extents],
+    }
+    say(f"built: {tets.nvert} vertices, {len(tets.tets)} tets, {final.ntendon} tendons, nv {final.nv}")
+    return BuiltHead(spec.to_xml(), info, surface, tets)
+
+
+def write_head(head: BuiltHead, out_dir: str | Path) -> Path:
+    """Write ``head.xml``, ``head.json`` and ``surface.stl`` into ``out_dir``."""
+    out = Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "head.xml").write_text(head.xml)
+        (out / "head.json").write_text(json.dumps(head.info, indent=2, sort_keys=True))
+        if head.surface is not None:
+            head.surface.mesh.export(out / "surface.stl")
+    except OSError as exc:
+        raise HeadError(f"cannot write the head to {out}: {exc.strerror or exc}") from exc
+    return out
+
+
+def load_head(path: str | Path) -> BuiltHead:
+    """Load a head folder written by :func:`write_head` (or ``python -m mjxbite.head build``)."""
+    folder = Path(path)
+    xml_path, json_path = folder / "head.xml", folder / "head.json"
+    for p in (xml_path, json_path):
+        if not p.is_file():
+            raise HeadError(
+                f"{folder}: not a head folder (missing {p.name}); build one with `python -m mjxbite.head build`"
+            )
+    try:
+        info = json.loads(json_path.read_text())
+    except json.JSONDecodeError as exc:
+        raise HeadError(f"{json_path}: not valid JSON ({exc})") from exc
+    return BuiltHead(xml_path.read_text(), info)
+
+
+def _cache_dir() -> Path:
+    import os
+
+    return Path(os.environ.get("MJXBITE_CACHE", Path.home() / ".cache" / "mjxbite")) / "heads"
+
+
+def default_head(
+    options: HeadOptions | None = None, *, progress: Callable[[str], None] | None = None
+) -> BuiltHead:
+    """The procedural default head, built once per option set and cached under ``~/.cache/mjxbite``."""
+    options = options or HeadOptions()
+    key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}".encode()).hexdigest()[:16]
+    folder = _cache_dir() / f"default-{key}"
+    if (folder / "head.json").is_file():
+        return load_head(folder)
+    head = build_head(procedural_head(), options, progress=progress)
+    tmp = folder.with_name(folder.name + f".tmp{np.random.default_rng().integers(1 << 30)}")
+    write_head(head, tmp)
+    try:
+        tmp.rename(folder)
+    except OSError:  # another process built it meanwhile: use theirs
+        pass
+    return head

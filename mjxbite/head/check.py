@@ -1,0 +1,122 @@
+"""Stability check of a built head: rest under gravity, then a jaw open-close cycle.
+
+MuJoCo resets silently after some blow-ups (``mjWARN_BADQACC``), so a NaN check alone is not enough:
+every warning counter is read as well.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+
+import mujoco
+import numpy as np
+
+from mjxbite.head.build import FLEX_NAME, BuiltHead
+
+__all__ = ["HeadCheck", "check_head", "lip_gap_m"]
+
+#: Bounds the default head must meet (and the test asserts).
+MAX_REST_SAG_M = 0.010  # largest vertex displacement after 1 s at rest under gravity
+MIN_LIP_OPENING_M = 0.005  # lip gap (open) minus lip gap (closed)
+
+
+@dataclass(frozen=True)
+class HeadCheck:
+    """What ``python -m mjxbite.head check`` reports."""
+
+    finite: bool
+    warnings: dict[str, int]
+    rest_sag_m: float
+    lip_gap_rest_m: float
+    lip_gap_closed_m: float
+    lip_gap_open_m: float
+    returned_m: float  # largest vertex distance from its post-settle position after the cycle
+    steps_per_s: float
+
+    @property
+    def ok(self) -> bool:
+        return (
+            self.finite
+            and not self.warnings
+            and self.rest_sag_m < MAX_REST_SAG_M
+            and self.lip_gap_open_m - self.lip_gap_closed_m > MIN_LIP_OPENING_M
+        )
+
+    def as_dict(self) -> dict:
+        return {**asdict(self), "ok": self.ok}
+
+
+def lip_gap_m(data: mujoco.MjData, model: mujoco.MjModel, info: dict) -> float:
+    """Mean height of the upper-lip vertices minus that of the lower-lip vertices."""
+    adr = flex_vertex_adr(model)
+    z = data.flexvert_xpos[adr : adr + info["nvertex"], 2]
+    return float(np.mean(z[info["upper_lip_vertices"]]) - np.mean(z[info["lower_lip_vertices"]]))
+
+
+def flex_vertex_adr(model: mujoco.MjModel) -> int:
+    """First row of the head's vertices in ``data.flexvert_xpos``."""
+    return int(model.flex_vertadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, FLEX_NAME)])
+
+
+def _warnings(data: mujoco.MjData) -> dict[str, int]:
+    return {mujoco.mjtWarning(i).name: int(w.number) for i, w in enumerate(data.warning) if w.number}
+
+
+def check_head(
+    head: BuiltHead,
+    *,
+    rest_s: float = 1.0,
+    move_s: float = 0.6,
+    progress: Callable[[float], None] | None = None,
+) -> HeadCheck:
+    """Rest under gravity, close the jaw, open it fully, return to rest; measure and report."""
+    import time
+
+    model = head.spec().compile()
+    data = mujoco.MjData(model)
+    info = head.info
+    adr = flex_vertex_adr(model)
+    nvert = info["nvertex"]
+    jaw = model.actuator("jaw").id
+    rest = math.radians(info["rest_jaw_deg"])
+    opened = math.radians(info["jaw_max_deg"])
+    mujoco.mj_forward(model, data)
+    start = data.flexvert_xpos[adr : adr + nvert].copy()
+    gap_rest = lip_gap_m(data, model, info)
+
+    dt = model.opt.timestep
+    targets = [(rest, rest_s), (0.0, move_s), (opened, move_s), (rest, move_s)]
+    total = sum(d for _, d in targets)
+    gaps = []
+    settled = start
+    t0 = time.perf_counter()
+    nstep = 0
+    for target, duration in targets:
+        begin = float(data.ctrl[jaw])
+        steps = int(round(duration / dt))
+        for k in range(steps):
+            # A smooth ramp keeps the servo from kicking the soft tissue.
+            s = (k + 1) / steps
+            data.ctrl[jaw] = begin + (target - begin) * (3 * s * s - 2 * s * s * s)
+            mujoco.mj_step(model, data)
+            nstep += 1
+        if target == rest and not gaps:
+            settled = data.flexvert_xpos[adr : adr + nvert].copy()
+        gaps.append(lip_gap_m(data, model, info))
+        if progress:
+            progress(nstep * dt / total)
+    elapsed = time.perf_counter() - t0
+    final = data.flexvert_xpos[adr : adr + nvert]
+    finite = bool(np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all())
+    return HeadCheck(
+        finite=finite,
+        warnings=_warnings(data),
+        rest_sag_m=float(np.max(np.linalg.norm(settled - start, axis=1))),
+        lip_gap_rest_m=gap_rest,
+        lip_gap_closed_m=gaps[1],
+        lip_gap_open_m=gaps[2],
+        returned_m=float(np.max(np.linalg.norm(final - settled, axis=1))),
+        steps_per_s=nstep / elapsed,
+    )

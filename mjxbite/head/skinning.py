@@ -1,0 +1,116 @@
+"""Skinning (paper Sec. II-A, eq. 1): bind the soft head to the rigid skull with viscoelastic tendons.
+
+Skull and flex are first compiled with contacts on; every skull-flex contact point c_i is mapped to its
+nearest flex vertex not yet used, M(c_i) = argmin_{v in V \\ V_closest} ||c_i - v|| (an injective map,
+contacts taken in a deterministic order); a site pair is put at each chosen vertex (one on the skull or
+mandible body that made the contact, one on the vertex body) and joined by a spatial tendon; then
+skull-flex contact is disabled so that all skin-skull force goes through the tendons.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+__all__ = ["SkinningError", "TendonMaterial", "detect_skull_contacts", "injective_nearest", "add_tendons"]
+
+
+class SkinningError(ValueError):
+    """The skinning map cannot be built (e.g. more contacts than vertices)."""
+
+
+@dataclass(frozen=True)
+class TendonMaterial:
+    """Viscoelastic fascia between skin and bone (paper: empirically tuned).
+
+    Defaults hold the 5 kg head against gravity with a few mm of stretch over ~150 tendons while keeping
+    the vertex-tendon oscillator (omega*dt ~ 0.2 at 1 ms) well inside the explicit stability limit.
+    """
+
+    stiffness_n_per_m: float = 500.0
+    damping_ns_per_m: float = 2.0
+    max_stretch_m: float = 0.02  # tendon length limit: beyond it a hard constraint takes over
+
+
+def injective_nearest(contacts: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Eq. 1: for each contact in order, the index of the nearest vertex not chosen before.
+
+    Ties go to the lowest vertex index, so the map is deterministic for a given contact order.
+    """
+    contacts = np.asarray(contacts, float).reshape(-1, 3)
+    vertices = np.asarray(vertices, float).reshape(-1, 3)
+    if len(contacts) > len(vertices):
+        raise SkinningError(
+            f"{len(contacts)} skull contacts but only {len(vertices)} flex vertices: an injective map "
+            "is impossible; use a finer mesh (more --vertices) or a smaller skull"
+        )
+    dist = np.linalg.norm(contacts[:, None, :] - vertices[None, :, :], axis=-1)
+    chosen = np.empty(len(contacts), dtype=np.int64)
+    free = np.ones(len(vertices), dtype=bool)
+    for i in range(len(contacts)):
+        row = np.where(free, dist[i], np.inf)
+        chosen[i] = int(np.argmin(row))  # argmin returns the first minimum: lowest index on ties
+        free[chosen[i]] = False
+    return chosen
+
+
+def detect_skull_contacts(model: mujoco.MjModel, skull_bodies: set[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Skull-flex contacts at the rest pose: (positions (n, 3), body id of the skull part (n,)).
+
+    Sorted by (body, geom, position) so the order, and therefore the map, does not depend on the
+    collision pipeline's internal ordering.
+    """
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    rows = []
+    for i in range(data.ncon):
+        con = data.contact[i]
+        geom = con.geom[0] if con.geom[0] >= 0 else con.geom[1]
+        if geom < 0 or con.flex[0] < 0 and con.flex[1] < 0:
+            continue
+        body = int(model.geom_bodyid[geom])
+        if body in skull_bodies:
+            rows.append((body, int(geom), *np.round(con.pos, 9)))
+    if not rows:
+        return np.zeros((0, 3)), np.zeros(0, dtype=np.int64)
+    rows.sort()
+    arr = np.array(rows, dtype=float)
+    return arr[:, 2:5], arr[:, 0].astype(np.int64)
+
+
+def add_tendons(
+    spec: mujoco.MjSpec,
+    model: mujoco.MjModel,
+    flex_name: str,
+    vertices: np.ndarray,
+    vertex_ids: np.ndarray,
+    anchor_bodies: np.ndarray,
+    material: TendonMaterial,
+) -> None:
+    """Put a site pair at each chosen vertex and join it with a spatial tendon ``skin_<k>``.
+
+    The anchor site is expressed in its skull body's frame at the rest pose, so at rest every tendon
+    has zero length: it carries no force until the skin moves relative to the bone.
+    """
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    for k, (vid, body) in enumerate(zip(vertex_ids, anchor_bodies, strict=True)):
+        rot = data.xmat[body].reshape(3, 3)
+        local = rot.T @ (vertices[vid] - data.xpos[body])
+        spec.body(model.body(body).name).add_site(name=f"anchor_{k}", pos=local, size=[0.0015, 0, 0], group=4)
+        spec.body(f"{flex_name}_{vid}").add_site(name=f"skin_{k}", size=[0.0015, 0, 0], group=4)
+        tendon = spec.add_tendon(
+            name=f"skin_{k}",
+            stiffness=material.stiffness_n_per_m,
+            damping=material.damping_ns_per_m,
+            springlength=[0.0, 0.0],
+            range=[0.0, material.max_stretch_m],
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            width=0.0008,
+            group=4,
+        )
+        tendon.rgba = [0.2, 0.5, 1.0, 1.0]
+        tendon.wrap_site(f"anchor_{k}")
+        tendon.wrap_site(f"skin_{k}")

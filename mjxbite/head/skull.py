@@ -1,0 +1,148 @@
+"""The rigid skull inside the soft head: a fixed upper skull and a hinged, actuated mandible.
+
+The paper joins skull and mandible with a 6-DoF joint; here the opening rotation about the
+temporomandibular (TMJ) axis is the one actuated hinge and the other five DoFs are absent (the jaw
+neither translates nor yaws), which is what a static-head bite-transfer study needs. The procedural skull
+is made of capsules and boxes (every engine collides them) and is fitted to the head by scaling the
+default layout with the head's extents about the mouth landmark, so it also serves user meshes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+__all__ = ["JawActuator", "SkullPart", "SkullShape", "add_skull", "fit_skull"]
+
+#: Extents (x, y, z) of the procedural head the default layout was drawn for, in metres.
+_REFERENCE_EXTENTS_M = np.array([0.196, 0.148, 0.300])
+
+
+@dataclass(frozen=True)
+class SkullPart:
+    """One collision primitive, positioned in the mouth frame at the head's rest jaw pose."""
+
+    name: str
+    type: str  # "capsule" (fromto) or "box" (pos + half sizes)
+    size: tuple[float, ...]
+    fromto: tuple[float, ...] = ()
+    pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class JawActuator:
+    """Position servo on the mandible hinge (opening angle in rad, 0 = closed).
+
+    Closing the default head's mouth against its soft tissue takes about 8 N m; human closers deliver
+    several times that, so the torque limit is generous while kp keeps the servo from fighting the
+    tissue with an unrealistic stiffness. The armature stands in for the jaw's own inertia (the paper
+    gives the skull near-zero mass) and keeps the servo stable at a 1-2 ms timestep.
+    """
+
+    kp_nm_per_rad: float = 200.0
+    kv_nms_per_rad: float = 4.0
+    torque_limit_nm: float = 30.0
+    armature_kgm2: float = 0.005
+    damping_nms_per_rad: float = 0.5
+    max_opening_deg: float = 30.0
+
+
+def _default_upper() -> tuple[SkullPart, ...]:
+    return (
+        SkullPart("cranium", "capsule", (0.055,), fromto=(-0.12, 0.0, 0.09, -0.06, 0.0, 0.09)),
+        SkullPart("maxilla", "box", (0.030, 0.028, 0.010), pos=(-0.045, 0.0, 0.030)),
+        SkullPart("spine", "capsule", (0.020,), fromto=(-0.10, 0.0, -0.02, -0.10, 0.0, -0.11)),
+    )
+
+
+def _default_mandible() -> tuple[SkullPart, ...]:
+    return (
+        SkullPart("ramus_l", "capsule", (0.007,), fromto=(-0.085, 0.048, 0.005, -0.075, 0.045, -0.035)),
+        SkullPart("ramus_r", "capsule", (0.007,), fromto=(-0.085, -0.048, 0.005, -0.075, -0.045, -0.035)),
+        SkullPart("body_l", "capsule", (0.007,), fromto=(-0.075, 0.045, -0.035, -0.020, 0.022, -0.040)),
+        SkullPart("body_r", "capsule", (0.007,), fromto=(-0.075, -0.045, -0.035, -0.020, -0.022, -0.040)),
+        SkullPart("chin", "capsule", (0.008,), fromto=(-0.018, -0.022, -0.042, -0.018, 0.022, -0.042)),
+    )
+
+
+@dataclass(frozen=True)
+class SkullShape:
+    """Upper skull and mandible primitives plus the TMJ hinge (mouth frame, metres)."""
+
+    upper: tuple[SkullPart, ...] = field(default_factory=_default_upper)
+    mandible: tuple[SkullPart, ...] = field(default_factory=_default_mandible)
+    tmj_pos_m: tuple[float, float, float] = (-0.085, 0.0, 0.012)
+    jaw: JawActuator = JawActuator()
+
+
+def fit_skull(extents_m: np.ndarray, shape: SkullShape | None = None) -> SkullShape:
+    """Scale the skull layout about the mouth landmark to a head of the given (x, y, z) extents."""
+    shape = shape or SkullShape()
+    s = np.asarray(extents_m, float) / _REFERENCE_EXTENTS_M
+    radius_scale = float(np.cbrt(np.prod(s)))
+
+    def scaled(part: SkullPart) -> SkullPart:
+        if part.type == "capsule":
+            ft = tuple(float(x) for x in (np.reshape(part.fromto, (2, 3)) * s).ravel())
+            return SkullPart(part.name, part.type, (part.size[0] * radius_scale,), fromto=ft)
+        return SkullPart(
+            part.name,
+            part.type,
+            tuple(float(x) for x in np.multiply(part.size, s)),
+            pos=tuple(np.multiply(part.pos, s)),
+        )
+
+    return SkullShape(
+        upper=tuple(scaled(p) for p in shape.upper),
+        mandible=tuple(scaled(p) for p in shape.mandible),
+        tmj_pos_m=tuple(float(x) for x in np.multiply(shape.tmj_pos_m, s)),
+        jaw=shape.jaw,
+    )
+
+
+def _add_part(body: mujoco.MjsBody, part: SkullPart, offset: np.ndarray, bits: int) -> None:
+    geom = body.add_geom(name=part.name, contype=bits, conaffinity=bits, mass=1e-4)
+    geom.rgba = [0.93, 0.91, 0.84, 1.0]
+    if part.type == "capsule":
+        geom.type = mujoco.mjtGeom.mjGEOM_CAPSULE
+        geom.size = [part.size[0], 0.0, 0.0]
+        geom.fromto = (np.reshape(part.fromto, (2, 3)) - offset).ravel()
+    elif part.type == "box":
+        geom.type = mujoco.mjtGeom.mjGEOM_BOX
+        geom.size = list(part.size)
+        geom.pos = np.asarray(part.pos) - offset
+    else:
+        raise ValueError(f"skull part {part.name!r}: unknown type {part.type!r} (capsule or box)")
+
+
+def add_skull(spec: mujoco.MjSpec, shape: SkullShape, rest_jaw_deg: float, *, collision_bits: int) -> None:
+    """Add body ``skull`` (fixed to the world) and body ``mandible`` (hinge ``jaw``, servo ``jaw``)."""
+    skull = spec.worldbody.add_body(name="skull")
+    for part in shape.upper:
+        _add_part(skull, part, np.zeros(3), collision_bits)
+    tmj = np.asarray(shape.tmj_pos_m, float)
+    mandible = skull.add_body(name="mandible", pos=tmj)
+    jaw = shape.jaw
+    max_open = math.radians(jaw.max_opening_deg)
+    # The mesh is modelled at the rest opening: ref makes that pose qpos = rest, so qpos 0 is closed.
+    mandible.add_joint(
+        name="jaw",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0.0, 1.0, 0.0],
+        ref=math.radians(rest_jaw_deg),
+        range=[0.0, max_open],
+        limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        armature=jaw.armature_kgm2,
+        damping=jaw.damping_nms_per_rad,
+    )
+    for part in shape.mandible:
+        _add_part(mandible, part, tmj, collision_bits)
+    act = spec.add_actuator(name="jaw", target="jaw", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    act.set_to_position(kp=jaw.kp_nm_per_rad, kv=jaw.kv_nms_per_rad)
+    act.ctrlrange = [0.0, max_open]
+    act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    act.forcerange = [-jaw.torque_limit_nm, jaw.torque_limit_nm]
+    act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE

@@ -1,0 +1,311 @@
+"""Head surfaces: the procedural default head, user mesh import and repair, mouth-cavity carving.
+
+Every surface leaves this module in the **mouth frame** of ``docs/design.md``: metres, origin at the lip
+centre, +x out of the mouth, +z up. The procedural head is a signed-distance function (smooth unions of
+ellipsoids, a lip ring and a rounded-box oral cavity) turned into a triangle mesh by marching cubes, so
+it is deterministic and watertight by construction.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+__all__ = [
+    "CavityShape",
+    "HeadShape",
+    "HeadSurface",
+    "SurfaceError",
+    "carve_mouth",
+    "cavity_depth_m",
+    "load_surface",
+    "procedural_head",
+]
+
+_UNIT_SCALE = {"m": 1.0, "dm": 0.1, "cm": 0.01, "mm": 0.001}
+_AXES = {"x": 0, "y": 1, "z": 2}
+#: Plausible adult head extents (m); outside these the units are almost certainly wrong.
+_HEAD_SIZE_RANGE_M = (0.12, 0.45)
+
+
+class SurfaceError(ValueError):
+    """A surface mesh that cannot become a head; the message names the file and the problem."""
+
+
+@dataclass(frozen=True)
+class CavityShape:
+    """The oral cavity: a rounded box from the lips inward (mouth frame, metres)."""
+
+    depth_m: float = 0.095  # lip plane to the back of the cavity (>= 80 mm: a 60 mm bowl plus margin)
+    half_width_m: float = 0.025
+    half_height_m: float = 0.012  # at the rest (partly open) jaw pose
+    rounding_m: float = 0.010
+
+
+@dataclass(frozen=True)
+class HeadShape:
+    """Named shape parameters of the procedural adult head (defaults: a mid-size adult, metres)."""
+
+    cranium_semi_axes_m: tuple[float, float, float] = (0.098, 0.074, 0.105)
+    cranium_centre_m: tuple[float, float, float] = (-0.090, 0.0, 0.075)
+    face_semi_axes_m: tuple[float, float, float] = (0.050, 0.058, 0.075)
+    face_centre_m: tuple[float, float, float] = (-0.045, 0.0, 0.0)
+    neck_radius_m: float = 0.055
+    neck_bottom_z_m: float = -0.12
+    mouth_half_width_m: float = 0.026  # lip ring, corner to centre
+    mouth_half_height_m: float = 0.015
+    lip_thickness_m: float = 0.009  # radius of the lip ring's cross-section
+    cavity: CavityShape = CavityShape()
+    rest_jaw_deg: float = 15.0  # the mouth opening the surface is modelled at
+    grid_step_m: float = 0.002  # marching-cubes resolution
+
+
+@dataclass(frozen=True)
+class HeadSurface:
+    """A watertight head surface in the mouth frame, with what later stages need to know about it."""
+
+    mesh: trimesh.Trimesh
+    cavity: CavityShape
+    rest_jaw_deg: float
+    source: str  # "procedural" or the file path
+    source_sha256: str
+
+    @property
+    def max_insertion_depth_mm(self) -> float:
+        """Deepest spoon-tip insertion the cavity allows, lip plane to its back wall."""
+        return 1000.0 * self.cavity.depth_m
+
+
+# --- signed-distance primitives (negative inside) -------------------------------------------------------
+
+
+def _ellipsoid(p: np.ndarray, centre: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    # The usual first-order ellipsoid bound: exact on the surface, which is all marching cubes needs.
+    q = (p - centre) / radii
+    k0 = np.linalg.norm(q, axis=-1)
+    k1 = np.linalg.norm(q / radii, axis=-1)
+    return k0 * (k0 - 1.0) / np.maximum(k1, 1e-12)
+
+
+def _rounded_box(p: np.ndarray, centre: np.ndarray, half: np.ndarray, rounding: float) -> np.ndarray:
+    q = np.abs(p - centre) - (half - rounding)
+    return np.linalg.norm(np.maximum(q, 0.0), axis=-1) + np.minimum(q.max(axis=-1), 0.0) - rounding
+
+
+def _lip_ring(p: np.ndarray, x: float, ry: float, rz: float, thickness: float) -> np.ndarray:
+    # Distance to an elliptical ring in the plane x = const, approximated through the polar angle.
+    ang = np.arctan2(p[..., 2] / rz, p[..., 1] / ry)
+    ring = np.stack([np.full_like(ang, x), ry * np.cos(ang), rz * np.sin(ang)], axis=-1)
+    return np.linalg.norm(p - ring, axis=-1) - thickness
+
+
+def _smooth_union(a: np.ndarray, b: np.ndarray, k: float) -> np.ndarray:
+    h = np.clip(0.5 + 0.5 * (b - a) / k, 0.0, 1.0)
+    return b * (1.0 - h) + a * h - k * h * (1.0 - h)
+
+
+def _cavity_sdf(p: np.ndarray, cavity: CavityShape) -> np.ndarray:
+    # The box reaches 40 mm out of the face so that it opens the mouth whatever the lip shape.
+    front = 0.04
+    half = np.array([(cavity.depth_m + front) / 2.0, cavity.half_width_m, cavity.half_height_m])
+    centre = np.array([(front - cavity.depth_m) / 2.0, 0.0, 0.0])
+    return _rounded_box(p, centre, half, cavity.rounding_m)
+
+
+def procedural_head(shape: HeadShape | None = None) -> HeadSurface:
+    """The default head: a watertight adult head with lips, an open mouth and an oral cavity."""
+    shape = shape or HeadShape()
+    h = shape.grid_step_m
+    # Offsetting the grid by a fraction of a step keeps flat faces (neck cut, cavity walls) off grid points, where marching cubes
+    # would otherwise emit non-manifold edges.
+    lo = np.array([-0.22, -0.11, shape.neck_bottom_z_m]) - 3.37 * h
+    hi = np.array([0.05, 0.11, 0.21])
+    axes = [np.arange(lo[i], hi[i], h) for i in range(3)]
+    p = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+
+    cranium = _ellipsoid(p, np.array(shape.cranium_centre_m), np.array(shape.cranium_semi_axes_m))
+    face = _ellipsoid(p, np.array(shape.face_centre_m), np.array(shape.face_semi_axes_m))
+    neck_axis = np.array([shape.cranium_centre_m[0] - 0.01, 0.0])
+    neck = np.linalg.norm(p[..., :2] - neck_axis, axis=-1) - shape.neck_radius_m
+    neck = np.maximum(neck, p[..., 2])  # the neck only fills in below the face
+    sdf = _smooth_union(_smooth_union(cranium, face, 0.03), neck, 0.03)
+    lips = _lip_ring(p, -0.004, shape.mouth_half_width_m, shape.mouth_half_height_m, shape.lip_thickness_m)
+    sdf = _smooth_union(sdf, lips, 0.008)
+    sdf = -_smooth_union(-sdf, _cavity_sdf(p, shape.cavity), 0.004)  # smooth subtraction
+    sdf = np.maximum(sdf, shape.neck_bottom_z_m - p[..., 2])  # flat neck cut
+
+    from skimage.measure import marching_cubes
+
+    verts, faces, _, _ = marching_cubes(sdf, 0.0, spacing=(h, h, h))
+    mesh = trimesh.Trimesh(verts + lo, faces, process=True)
+    _orient_outward(mesh)
+    if not mesh.is_watertight:
+        raise SurfaceError("procedural head: marching cubes produced an open surface (grid too coarse?)")
+    digest = hashlib.sha256(repr(shape).encode()).hexdigest()
+    return HeadSurface(mesh, shape.cavity, shape.rest_jaw_deg, "procedural", digest)
+
+
+def cavity_depth_m(mesh: trimesh.Trimesh) -> float:
+    """How far a ray from just outside the lip centre along -x travels through air into the head (m).
+
+    Counts the free run from the lip plane to the first wall behind it; 0 when the lips are closed.
+    """
+    origin = np.array([0.03, 0.0, 0.0])
+    hits = _ray_hits_minus_x(mesh, origin)
+    # The ray starts in air and alternates air / tissue at each hit: find the air run just behind the lips.
+    probe_x = -0.005
+    air_start = origin[0]
+    for i, x in enumerate(hits):
+        in_air = i % 2 == 0
+        if in_air and air_start >= probe_x > x:
+            return float(-x)
+        air_start = x
+    return 0.0
+
+
+def _ray_hits_minus_x(mesh: trimesh.Trimesh, origin: np.ndarray) -> np.ndarray:
+    """x coordinates where the ray origin + t * (-1, 0, 0), t > 0, crosses the surface, descending."""
+    tri = mesh.triangles
+    # A ray along -x hits a triangle iff the (y, z) point lies in its (y, z) projection.
+    a, b, c = tri[:, 0, 1:], tri[:, 1, 1:], tri[:, 2, 1:]
+    q = origin[1:]
+
+    def cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+
+    d1, d2, d3 = cross(b - a, q - a), cross(c - b, q - b), cross(a - c, q - c)
+    inside = ((d1 >= 0) & (d2 >= 0) & (d3 >= 0)) | ((d1 <= 0) & (d2 <= 0) & (d3 <= 0))
+    area = cross(b - a, c - a)
+    inside &= np.abs(area) > 1e-18
+    if not inside.any():
+        return np.zeros(0)
+    t = tri[inside]
+    w = np.stack([d2[inside], d3[inside], d1[inside]], axis=1) / area[inside][:, None]
+    x = np.sum(w * t[:, :, 0], axis=1)
+    x = np.unique(np.round(x[x < origin[0]], 9))
+    return x[::-1]
+
+
+def _orient_outward(mesh: trimesh.Trimesh) -> None:
+    trimesh.repair.fix_normals(mesh)
+    if mesh.volume < 0:
+        mesh.invert()
+
+
+def _axis_matrix(up: str, forward: str) -> np.ndarray:
+    """Rotation taking the file's axes to the mouth frame (+x forward, +z up)."""
+    sign_f = -1.0 if forward.startswith("-") else 1.0
+    sign_u = -1.0 if up.startswith("-") else 1.0
+    f_axis, u_axis = forward.lstrip("-+"), up.lstrip("-+")
+    if f_axis not in _AXES or u_axis not in _AXES or f_axis == u_axis:
+        raise SurfaceError(f"up={up!r} and forward={forward!r} must be two different axes among x, y, z")
+    rot = np.zeros((3, 3))
+    rot[0, _AXES[f_axis]] = sign_f
+    rot[2, _AXES[u_axis]] = sign_u
+    rot[1] = np.cross(rot[2], rot[0])
+    return rot
+
+
+def load_surface(
+    path: str | Path,
+    *,
+    units: str = "m",
+    up: str = "y",
+    forward: str = "z",
+    mouth: tuple[float, float, float] | None = None,
+    rest_jaw_deg: float = 15.0,
+    cavity: CavityShape | None = None,
+) -> HeadSurface:
+    """Load a user head mesh (OBJ/STL/PLY) and bring it into the mouth frame.
+
+    ``mouth`` is the lip centre in the file's own coordinates and units; without it the landmark is
+    found as the most forward point of the face at mid-width. Holes are capped where trimesh can fill
+    them; a mesh with closed lips or no cavity gets the procedural cavity carved at the landmark.
+    """
+    path = Path(path)
+    if units not in _UNIT_SCALE:
+        raise SurfaceError(f"{path}: units must be one of {sorted(_UNIT_SCALE)}, got {units!r}")
+    if not path.is_file():
+        raise SurfaceError(f"{path}: no such mesh file")
+    try:
+        loaded = trimesh.load(path, force="mesh", process=True)
+    except Exception as exc:  # trimesh raises many types for unreadable files
+        raise SurfaceError(f"{path}: cannot read mesh ({exc})") from exc
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise SurfaceError(f"{path}: the mesh is empty (no triangles)")
+    if not np.isfinite(loaded.vertices).all():
+        raise SurfaceError(f"{path}: the mesh has NaN or infinite vertex coordinates")
+
+    rot = _axis_matrix(up, forward)
+    scale = _UNIT_SCALE[units]
+    verts = (loaded.vertices * scale) @ rot.T
+    mesh = trimesh.Trimesh(verts, loaded.faces, process=True)
+    size = float(np.max(mesh.extents))
+    if not _HEAD_SIZE_RANGE_M[0] <= size <= _HEAD_SIZE_RANGE_M[1]:
+        raise SurfaceError(
+            f"{path}: the head is {size:.3g} m across with units={units!r}; an adult head is "
+            f"{_HEAD_SIZE_RANGE_M[0]}-{_HEAD_SIZE_RANGE_M[1]} m: pass the right --units"
+        )
+    _repair(mesh, path)
+
+    landmark = (np.asarray(mouth, float) * scale) @ rot.T if mouth is not None else _find_mouth(mesh)
+    mesh.apply_translation(-landmark)
+    cavity = cavity or CavityShape()
+    if cavity_depth_m(mesh) < 0.8 * cavity.depth_m:
+        mesh = carve_mouth(mesh, cavity, path)
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    return HeadSurface(mesh, cavity, rest_jaw_deg, str(path), digest)
+
+
+def _repair(mesh: trimesh.Trimesh, path: Path) -> None:
+    mesh.update_faces(mesh.nondegenerate_faces())
+    mesh.update_faces(mesh.unique_faces())
+    mesh.remove_unreferenced_vertices()
+    if not mesh.is_watertight:
+        trimesh.repair.fill_holes(mesh)
+    if not mesh.is_watertight:
+        raise SurfaceError(
+            f"{path}: the surface is open and its holes could not be capped "
+            f"({len(mesh.faces)} faces); close it first (e.g. cap the neck, eyes and mouth) and retry"
+        )
+    _orient_outward(mesh)
+
+
+def _find_mouth(mesh: trimesh.Trimesh) -> np.ndarray:
+    """Lip centre guess: the forward-most surface point near mid-width, in the lower half of the face."""
+    v = mesh.vertices
+    zmin, zmax = v[:, 2].min(), v[:, 2].max()
+    band = (
+        (np.abs(v[:, 1]) < 0.01)
+        & (v[:, 2] > zmin + 0.25 * (zmax - zmin))
+        & (v[:, 2] < zmin + 0.55 * (zmax - zmin))
+    )
+    if not band.any():
+        raise SurfaceError("cannot find the mouth: pass --mouth X,Y,Z (the lip centre in file coordinates)")
+    front = v[band][np.argmax(v[band][:, 0])]
+    return front - np.array([0.004, 0.0, 0.0])
+
+
+def carve_mouth(mesh: trimesh.Trimesh, cavity: CavityShape, source: str | Path = "mesh") -> trimesh.Trimesh:
+    """Cut the procedural oral cavity into a head with closed lips, at its mouth frame origin."""
+    front = 0.04
+    extents = [cavity.depth_m + front, 2 * cavity.half_width_m, 2 * cavity.half_height_m]
+    box = trimesh.creation.box(extents=extents)
+    box.apply_translation([(front - cavity.depth_m) / 2.0, 0.0, 0.0])
+    try:
+        carved = mesh.difference(box, engine="manifold")
+    except Exception as exc:  # the boolean backend raises its own types
+        raise SurfaceError(
+            f"{source}: this head has closed lips or no oral cavity and carving one failed ({exc}); "
+            "pass a mesh with an open mouth and a cavity, or --mouth at the lip centre"
+        ) from exc
+    if not carved.is_watertight or cavity_depth_m(carved) < 0.8 * cavity.depth_m:
+        raise SurfaceError(
+            f"{source}: carving an oral cavity at the mouth landmark did not open the mouth; "
+            "check --mouth (lip centre in file coordinates), --up and --forward"
+        )
+    return carved

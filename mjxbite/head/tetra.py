@@ -1,0 +1,175 @@
+"""Surface -> tetrahedral mesh with fTetWild (pytetwild), sized to a target vertex count, quality-checked.
+
+fTetWild cannot be asked for a vertex count, so the surface is decimated (fast-simplification) to a
+trial size and tetrahedralised coarsely; the trial size is bisected until the tet mesh has the target
+number of vertices within a tolerance. The paper's head has 342 vertices.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+__all__ = ["TetError", "TetMesh", "TetQuality", "tet_quality", "tetrahedralize"]
+
+#: Below this many vertices fTetWild cannot keep a head with a mouth cavity in one piece.
+MIN_VERTICES = 60
+#: Elements worse than these are rejected: they make the elastic solve ill-conditioned.
+MIN_DIHEDRAL_DEG = 1.0
+MIN_VOLUME_RATIO = 1e-4
+
+
+class TetError(ValueError):
+    """A tetrahedral mesh could not be made or is unusable; the message says why and what to change."""
+
+
+@dataclass(frozen=True)
+class TetMesh:
+    """Vertices (n, 3) in metres and positively oriented tetrahedra (m, 4)."""
+
+    vertices: np.ndarray
+    tets: np.ndarray
+
+    @property
+    def nvert(self) -> int:
+        return len(self.vertices)
+
+    def boundary_vertices(self) -> np.ndarray:
+        """Indices of vertices on the boundary surface (faces used by exactly one tet)."""
+        faces = np.sort(self.tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+        uniq, counts = np.unique(faces, axis=0, return_counts=True)
+        return np.unique(uniq[counts == 1])
+
+
+@dataclass(frozen=True)
+class TetQuality:
+    """Element-quality figures reported in ``head.json``."""
+
+    n_tets: int
+    n_inverted: int
+    n_degenerate: int
+    min_volume_m3: float
+    volume_ratio: float  # smallest / mean element volume
+    min_dihedral_deg: float
+    max_dihedral_deg: float
+    total_volume_m3: float
+
+
+def _signed_volumes(v: np.ndarray, t: np.ndarray) -> np.ndarray:
+    a, b, c, d = (v[t[:, i]] for i in range(4))
+    return np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a) / 6.0
+
+
+def tet_quality(mesh: TetMesh) -> TetQuality:
+    """Volumes and dihedral angles of every element."""
+    v, t = mesh.vertices, mesh.tets
+    vol = _signed_volumes(v, t)
+    mean = float(np.mean(np.abs(vol)))
+    # Dihedral angles from the four outward face normals: the angle at an edge is pi - angle(n_i, n_j).
+    faces = t[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]]
+    p = v[faces]
+    n = np.cross(p[..., 1, :] - p[..., 0, :], p[..., 2, :] - p[..., 0, :])
+    n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
+    pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+    cos = np.stack([np.einsum("ij,ij->i", n[:, i], n[:, j]) for i, j in pairs], axis=1)
+    dihedral = 180.0 - np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    return TetQuality(
+        n_tets=len(t),
+        n_inverted=int(np.sum(vol < 0)),
+        n_degenerate=int(np.sum(np.abs(vol) <= MIN_VOLUME_RATIO * mean)),
+        min_volume_m3=float(vol.min()),
+        volume_ratio=float(np.abs(vol).min() / mean),
+        min_dihedral_deg=float(dihedral.min()),
+        max_dihedral_deg=float(dihedral.max()),
+        total_volume_m3=float(vol.sum()),
+    )
+
+
+def _tetwild(surface: trimesh.Trimesh, n_surface: int) -> TetMesh:
+    import fast_simplification
+    import pytetwild
+
+    reduction = 1.0 - n_surface / len(surface.vertices)
+    if reduction > 0:
+        verts, faces = fast_simplification.simplify(
+            surface.vertices, surface.faces, target_reduction=reduction
+        )
+    else:
+        verts, faces = surface.vertices, surface.faces
+    # One thread: fTetWild's parallel optimisation is not deterministic, and the head must be.
+    tv, tt = pytetwild.tetrahedralize(
+        np.asarray(verts, np.float64),
+        np.asarray(faces, np.int32),
+        edge_length_fac=0.15,
+        optimize=True,
+        coarsen=True,
+        num_threads=1,
+    )
+    tt = np.asarray(tt, np.int64)
+    if len(tt) == 0:
+        raise TetError(f"fTetWild produced no tetrahedra from a {len(verts)}-vertex surface")
+    used, tt = np.unique(tt, return_inverse=True)
+    tt = tt.reshape(-1, 4)
+    tv = np.asarray(tv, np.float64)[used]
+    # fTetWild's tets come out negatively oriented for MuJoCo: swap two indices where needed.
+    flip = _signed_volumes(tv, tt) < 0
+    tt[flip] = tt[flip][:, [0, 2, 1, 3]]
+    return TetMesh(tv, tt)
+
+
+def tetrahedralize(
+    surface: trimesh.Trimesh,
+    target_vertices: int = 342,
+    *,
+    tolerance: float = 0.12,
+    max_trials: int = 7,
+    progress: Callable[[str], None] | None = None,
+) -> TetMesh:
+    """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality."""
+    if target_vertices < MIN_VERTICES:
+        raise TetError(
+            f"vertex target {target_vertices} is too small to mesh a head with a mouth cavity "
+            f"(minimum {MIN_VERTICES}); pass --vertices {MIN_VERTICES} or more"
+        )
+    if not surface.is_watertight:
+        raise TetError("the surface is not watertight; repair it before tetrahedralising")
+    lo, hi = 20, len(surface.vertices)
+    n_surface = int(min(hi, max(lo, 0.8 * target_vertices)))
+    best: TetMesh | None = None
+    for trial in range(max_trials):
+        mesh = _tetwild(surface, n_surface)
+        if progress:
+            progress(f"trial {trial + 1}: {n_surface} surface vertices -> {mesh.nvert} tet vertices")
+        if best is None or abs(mesh.nvert - target_vertices) < abs(best.nvert - target_vertices):
+            best = mesh
+        if abs(mesh.nvert - target_vertices) <= tolerance * target_vertices:
+            break
+        if mesh.nvert > target_vertices:
+            hi = n_surface
+        else:
+            lo = n_surface
+        if hi - lo <= 1:
+            break
+        n_surface = (lo + hi) // 2
+    assert best is not None
+    if abs(best.nvert - target_vertices) > 0.5 * target_vertices:
+        raise TetError(
+            f"could not mesh this surface near {target_vertices} vertices (best {best.nvert}); "
+            "the target is too small for the surface's features"
+        )
+    check_quality(tet_quality(best))
+    return best
+
+
+def check_quality(quality: TetQuality) -> None:
+    """Reject inverted or degenerate elements, which would break the elastic solve."""
+    if quality.n_inverted:
+        raise TetError(f"{quality.n_inverted} inverted tetrahedra")
+    if quality.min_dihedral_deg < MIN_DIHEDRAL_DEG or quality.n_degenerate:
+        raise TetError(
+            f"degenerate tetrahedra: min dihedral {quality.min_dihedral_deg:.2f} deg, "
+            f"{quality.n_degenerate} elements below {MIN_VOLUME_RATIO:g} of the mean volume"
+        )
