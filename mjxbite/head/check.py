@@ -82,6 +82,9 @@ def check_head(
     jaw = model.actuator("jaw").id
     rest = math.radians(info["rest_jaw_deg"])
     opened = math.radians(info["jaw_max_deg"])
+    # The servo's command starts at the rest opening: ctrl 0 would mean "close" and pull the jaw shut
+    # during the rest phase, which the sag measurement would then count as sag.
+    data.ctrl[jaw] = rest
     mujoco.mj_forward(model, data)
     start = data.flexvert_xpos[adr : adr + nvert].copy()
     gap_rest = lip_gap_m(data, model, info)
