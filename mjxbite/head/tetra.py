@@ -13,13 +13,24 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-__all__ = ["TetError", "TetMesh", "TetQuality", "tet_quality", "tetrahedralize"]
+__all__ = [
+    "MIN_VERTICES",
+    "TetError",
+    "TetMesh",
+    "TetQuality",
+    "check_quality",
+    "quality_problem",
+    "tet_quality",
+    "tetrahedralize",
+]
 
 #: Below this many vertices fTetWild cannot keep a head with a mouth cavity in one piece.
 MIN_VERTICES = 60
 #: Elements worse than these are rejected: they make the elastic solve ill-conditioned.
 MIN_DIHEDRAL_DEG = 1.0
-MIN_VOLUME_RATIO = 1e-4
+#: Shape quality 6*sqrt(2)*V / l_rms^3 (1 for a regular tet, 0 for a flat one). A *shape* criterion: a
+#: small but well-shaped element (thin features such as a nose or ear need them) is not degenerate.
+MIN_SHAPE_QUALITY = 1e-3
 
 
 class TetError(ValueError):
@@ -52,7 +63,8 @@ class TetQuality:
     n_inverted: int
     n_degenerate: int
     min_volume_m3: float
-    volume_ratio: float  # smallest / mean element volume
+    volume_ratio: float  # smallest / mean element volume (reported; small elements are allowed)
+    min_shape_quality: float  # 6 sqrt(2) V / l_rms^3, 1 = regular tetrahedron
     min_dihedral_deg: float
     max_dihedral_deg: float
     total_volume_m3: float
@@ -76,12 +88,16 @@ def tet_quality(mesh: TetMesh) -> TetQuality:
     pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
     cos = np.stack([np.einsum("ij,ij->i", n[:, i], n[:, j]) for i, j in pairs], axis=1)
     dihedral = 180.0 - np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    edges = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+    l_rms = np.sqrt(np.mean([np.sum((v[t[:, i]] - v[t[:, j]]) ** 2, axis=1) for i, j in edges], axis=0))
+    shape = 6.0 * np.sqrt(2.0) * vol / np.maximum(l_rms, 1e-300) ** 3
     return TetQuality(
         n_tets=len(t),
         n_inverted=int(np.sum(vol < 0)),
-        n_degenerate=int(np.sum(np.abs(vol) <= MIN_VOLUME_RATIO * mean)),
+        n_degenerate=int(np.sum(np.abs(shape) < MIN_SHAPE_QUALITY)),
         min_volume_m3=float(vol.min()),
         volume_ratio=float(np.abs(vol).min() / mean),
+        min_shape_quality=float(np.abs(shape).min()),
         min_dihedral_deg=float(dihedral.min()),
         max_dihedral_deg=float(dihedral.max()),
         total_volume_m3=float(vol.sum()),
@@ -99,7 +115,8 @@ def _tetwild(surface: trimesh.Trimesh, n_surface: int) -> TetMesh:
         )
     else:
         verts, faces = surface.vertices, surface.faces
-    # One thread: fTetWild's parallel optimisation is not deterministic, and the head must be.
+    # One thread: fewer run-to-run differences, though fTetWild is not deterministic even so (the same
+    # input gave 349/359/365 vertices), which is why the default head is shipped built.
     tv, tt = pytetwild.tetrahedralize(
         np.asarray(verts, np.float64),
         np.asarray(faces, np.int32),
@@ -125,7 +142,7 @@ def tetrahedralize(
     target_vertices: int = 342,
     *,
     tolerance: float = 0.12,
-    max_trials: int = 7,
+    max_trials: int = 10,
     progress: Callable[[str], None] | None = None,
 ) -> TetMesh:
     """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality."""
@@ -139,14 +156,26 @@ def tetrahedralize(
     lo, hi = 20, len(surface.vertices)
     n_surface = int(min(hi, max(lo, 0.8 * target_vertices)))
     best: TetMesh | None = None
+    best_count: TetMesh | None = None  # closest count regardless of quality, for the error message
+    problem: str | None = None
     for trial in range(max_trials):
         mesh = _tetwild(surface, n_surface)
+        trouble = quality_problem(tet_quality(mesh))
         if progress:
-            progress(f"trial {trial + 1}: {n_surface} surface vertices -> {mesh.nvert} tet vertices")
-        if best is None or abs(mesh.nvert - target_vertices) < abs(best.nvert - target_vertices):
+            note = f" (rejected: {trouble})" if trouble else ""
+            progress(f"trial {trial + 1}: {n_surface} surface vertices -> {mesh.nvert} tet vertices{note}")
+        if best_count is None or abs(mesh.nvert - target_vertices) < abs(best_count.nvert - target_vertices):
+            best_count = mesh
+        if trouble:
+            problem = trouble
+        elif best is None or abs(mesh.nvert - target_vertices) < abs(best.nvert - target_vertices):
             best = mesh
         if abs(mesh.nvert - target_vertices) <= tolerance * target_vertices:
-            break
+            if not trouble:
+                break
+            # Right size but bad elements: a slightly different decimation gives a different mesh.
+            n_surface = min(len(surface.vertices), n_surface + 1)
+            continue
         if mesh.nvert > target_vertices:
             hi = n_surface
         else:
@@ -154,22 +183,33 @@ def tetrahedralize(
         if hi - lo <= 1:
             break
         n_surface = (lo + hi) // 2
-    assert best is not None
+    assert best_count is not None
+    if best is None:
+        raise TetError(f"every fTetWild trial had bad elements ({problem}); try another --vertices")
     if abs(best.nvert - target_vertices) > 0.5 * target_vertices:
         raise TetError(
-            f"could not mesh this surface near {target_vertices} vertices (best {best.nvert}); "
+            f"could not mesh this surface near {target_vertices} vertices with good elements "
+            f"(best {best.nvert}, closest count {best_count.nvert}); "
             "the target is too small for the surface's features"
         )
     check_quality(tet_quality(best))
     return best
 
 
+def quality_problem(quality: TetQuality) -> str | None:
+    """Why the elements are unusable (inverted or degenerate), or None when they are fine."""
+    if quality.n_inverted:
+        return f"{quality.n_inverted} inverted tetrahedra"
+    if quality.min_dihedral_deg < MIN_DIHEDRAL_DEG or quality.n_degenerate:
+        return (
+            f"degenerate tetrahedra: min dihedral {quality.min_dihedral_deg:.2f} deg, "
+            f"{quality.n_degenerate} elements of shape quality below {MIN_SHAPE_QUALITY:g}"
+        )
+    return None
+
+
 def check_quality(quality: TetQuality) -> None:
     """Reject inverted or degenerate elements, which would break the elastic solve."""
-    if quality.n_inverted:
-        raise TetError(f"{quality.n_inverted} inverted tetrahedra")
-    if quality.min_dihedral_deg < MIN_DIHEDRAL_DEG or quality.n_degenerate:
-        raise TetError(
-            f"degenerate tetrahedra: min dihedral {quality.min_dihedral_deg:.2f} deg, "
-            f"{quality.n_degenerate} elements below {MIN_VOLUME_RATIO:g} of the mean volume"
-        )
+    trouble = quality_problem(quality)
+    if trouble:
+        raise TetError(trouble)
