@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -23,6 +24,7 @@ from mjxbite.head.tetra import TetMesh, tet_quality, tetrahedralize
 
 __all__ = [
     "FLEX_NAME",
+    "SHIPPED_DEFAULT_DIR",
     "BuiltHead",
     "HeadError",
     "HeadOptions",
@@ -214,11 +216,23 @@ def _cache_dir() -> Path:
     return Path(os.environ.get("MJXBITE_CACHE", Path.home() / ".cache" / "mjxbite")) / "heads"
 
 
+#: The committed default head (package data, so it also ships in an installed wheel). fTetWild is not
+#: deterministic run to run, so the default is built once and shipped instead of rebuilt per machine.
+SHIPPED_DEFAULT_DIR = Path(__file__).resolve().parents[1] / "assets" / "heads" / "default"
+
+
 def default_head(
     options: HeadOptions | None = None, *, progress: Callable[[str], None] | None = None
 ) -> BuiltHead:
-    """The procedural default head, built once per option set and cached under ``~/.cache/mjxbite``."""
+    """The procedural default head.
+
+    With default options this is the shipped, committed head (``mjxbite/assets/heads/default``), identical
+    on every machine. Other options build the procedural head once per option set and cache it under
+    ``~/.cache/mjxbite`` (or ``$MJXBITE_CACHE``).
+    """
     options = options or HeadOptions()
+    if options == HeadOptions() and (SHIPPED_DEFAULT_DIR / "head.json").is_file():
+        return load_head(SHIPPED_DEFAULT_DIR)
     key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}".encode()).hexdigest()[:16]
     folder = _cache_dir() / f"default-{key}"
     if (folder / "head.json").is_file():
@@ -228,6 +242,6 @@ def default_head(
     write_head(head, tmp)
     try:
         tmp.rename(folder)
-    except OSError:  # another process built it meanwhile: use theirs
-        pass
+    except OSError:  # another process built it meanwhile: use theirs and drop ours
+        shutil.rmtree(tmp, ignore_errors=True)
     return head

@@ -1,0 +1,133 @@
+"""``python -m mjxbite.head``: build a soft head folder, or check one's stability.
+
+    python -m mjxbite.head build --out DIR [--mesh PATH --units m --up y --forward z --mouth X,Y,Z]
+                                 [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
+    python -m mjxbite.head check DIR
+
+Only parses arguments and calls library functions; user errors print one ``error: ...`` line and exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import replace
+
+from mjxbite.head.build import HeadError, HeadOptions, SoftMaterial, build_head, load_head, write_head
+from mjxbite.head.skinning import SkinningError
+from mjxbite.head.surface import HeadShape, SurfaceError, load_surface, procedural_head
+from mjxbite.head.tetra import TetError
+
+USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError)
+
+
+def _triple(text: str) -> tuple[float, float, float]:
+    try:
+        values = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}") from None
+    if len(values) != 3:
+        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m mjxbite.head", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    b = sub.add_parser("build", help="build a head folder (head.xml, head.json, surface.stl)")
+    b.add_argument("--out", required=True, help="output folder")
+    b.add_argument("--mesh", help="head surface mesh (OBJ/STL/PLY); default: the procedural head")
+    b.add_argument("--units", default="m", choices=["m", "dm", "cm", "mm"], help="units of --mesh")
+    b.add_argument("--up", default="y", help="the mesh's up axis (x, y, z, optionally signed)")
+    b.add_argument("--forward", default="z", help="the axis the face looks along (x|y|z|-x|-y|-z)")
+    b.add_argument("--mouth", type=_triple, help="lip centre X,Y,Z in the mesh's own coordinates and units")
+    b.add_argument("--vertices", type=int, default=HeadOptions().vertices, help="target tet vertex count")
+    b.add_argument("--young", type=float, default=SoftMaterial().young_pa, help="Young's modulus (Pa)")
+    b.add_argument("--poisson", type=float, default=SoftMaterial().poisson, help="Poisson ratio (0, 0.5)")
+    b.add_argument(
+        "--rest-jaw-deg", type=float, default=HeadShape().rest_jaw_deg, help="jaw opening the mesh shows"
+    )
+
+    c = sub.add_parser("check", help="simulate a head folder at rest and through a jaw cycle")
+    c.add_argument("dir", help="head folder")
+    return parser
+
+
+def _say(msg: str) -> None:
+    print(msg, flush=True)
+
+
+def _build(args: argparse.Namespace) -> int:
+    t0 = time.perf_counter()
+    if not 0.0 < args.poisson < 0.5:
+        raise HeadError(f"--poisson {args.poisson:g} is out of range (0, 0.5)")
+    if args.young <= 0:
+        raise HeadError(f"--young {args.young:g} must be positive (Pa)")
+    if args.mesh:
+        _say(f"loading {args.mesh}")
+        surface = load_surface(
+            args.mesh,
+            units=args.units,
+            up=args.up,
+            forward=args.forward,
+            mouth=args.mouth,
+            rest_jaw_deg=args.rest_jaw_deg,
+        )
+    else:
+        _say("generating the procedural head surface")
+        surface = procedural_head(replace(HeadShape(), rest_jaw_deg=args.rest_jaw_deg))
+    material = replace(SoftMaterial(), young_pa=args.young, poisson=args.poisson)
+    options = HeadOptions(vertices=args.vertices, material=material)
+    head = build_head(surface, options, progress=_say)
+    out = write_head(head, args.out)
+    _say(f"wrote {out}/head.xml, head.json, surface.stl in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def _check(args: argparse.Namespace) -> int:
+    from mjxbite.head.check import MAX_REST_SAG_M, MIN_LIP_OPENING_M, check_head
+
+    head = load_head(args.dir)
+    _say(f"checking {args.dir}: {head.info.get('nvertex')} vertices, {head.info.get('ntendon')} tendons")
+    last = [-1]
+
+    def progress(frac: float) -> None:
+        pct = int(100 * frac)
+        if pct != last[0]:
+            last[0] = pct
+            _say(f"  simulated {pct:3d}%")
+
+    result = check_head(head, progress=progress)
+    opening = result.lip_gap_open_m - result.lip_gap_closed_m
+    rows = [
+        ("finite (no NaN)", "yes" if result.finite else "NO", "yes"),
+        ("MuJoCo warnings", ", ".join(f"{k}={v}" for k, v in result.warnings.items()) or "none", "none"),
+        ("rest sag (mm)", f"{1000 * result.rest_sag_m:.2f}", f"< {1000 * MAX_REST_SAG_M:.1f}"),
+        ("lip gap rest (mm)", f"{1000 * result.lip_gap_rest_m:.1f}", ""),
+        ("lip gap closed (mm)", f"{1000 * result.lip_gap_closed_m:.1f}", ""),
+        ("lip gap open (mm)", f"{1000 * result.lip_gap_open_m:.1f}", ""),
+        ("lip opening (mm)", f"{1000 * opening:.1f}", f"> {1000 * MIN_LIP_OPENING_M:.1f}"),
+        ("return after cycle (mm)", f"{1000 * result.returned_m:.2f}", ""),
+        ("speed (steps/s)", f"{result.steps_per_s:.0f}", ""),
+    ]
+    width = max(len(r[0]) for r in rows)
+    vwidth = max(len(r[1]) for r in rows)
+    for name, value, bound in rows:
+        print(f"{name:<{width}}  {value:>{vwidth}}  {bound}")
+    print("OK" if result.ok else "FAIL")
+    return 0 if result.ok else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return _build(args) if args.command == "build" else _check(args)
+    except USER_ERRORS as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
