@@ -232,7 +232,8 @@ def load_surface(
     if not path.is_file():
         raise SurfaceError(f"{path}: no such mesh file")
     try:
-        loaded = trimesh.load(path, force="mesh", process=True)
+        # process=False: processing silently drops NaN vertices (and their faces) before they can be reported.
+        loaded = trimesh.load(path, force="mesh", process=False)
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise SurfaceError(f"{path}: cannot read mesh ({exc})") from exc
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
