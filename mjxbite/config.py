@@ -11,7 +11,8 @@ problem is a :class:`ConfigError` of one line that names the file, the key path 
 :func:`parse_config`, :func:`default_config`, :func:`config_to_toml` (canonical text, round-trips),
 :func:`config_hash`, :func:`with_overrides`, :func:`expand_variants`.
 
-This module imports only the standard library, numpy and :mod:`mjxbite.trajectory` (plus
+This module imports only the standard library, numpy, :mod:`mjxbite.trajectory`, the tendon defaults of
+:mod:`mjxbite.head.skinning` (plus
 :mod:`mjxbite.robot`, lazily, to check a robot name against its registry).
 """
 
@@ -32,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from mjxbite.head.skinning import TendonMaterial
 from mjxbite.schema import PARAMETER_NAMES
 from mjxbite.trajectory import TrajectoryTiming, validate_parameters
 
@@ -282,7 +284,7 @@ class HeadConfig:
 
     ``young_pa`` / ``poisson`` are read in ``material_convention``; :meth:`effective_material` gives the
     MuJoCo 4.x pair to put in the flexcomp. The defaults are the paper's numbers, which were MuJoCo 3.x
-    numbers, hence ``"mujoco3"``. Tendon defaults are starting points for the head builder to tune.
+    numbers, hence ``"mujoco3"``. Tendon defaults are the head builder's (``TendonMaterial``).
     """
 
     source: str = _f("default", nonempty=True)  # "default" = procedural head, else a built head folder
@@ -291,9 +293,9 @@ class HeadConfig:
     poisson: float = _f(0.4, lo=0.0, hi=0.5, lo_open=True, hi_open=True)
     mass_kg: float = _f(5.0, lo=0.0, lo_open=True)  # spread evenly over the vertices (paper: 5 kg)
     material_convention: str = _f("mujoco3", choices=tuple(MATERIAL_CONVENTIONS))
-    tendon_stiffness: float = _f(1000.0, lo=0.0)  # N/m per skin-skull tendon
-    tendon_damping: float = _f(5.0, lo=0.0)  # N s/m per tendon
-    tendon_max_stretch_m: float = _f(0.005, lo=0.0, lo_open=True)  # allowed stretch before the limit
+    tendon_stiffness: float = _f(TendonMaterial.stiffness_n_per_m, lo=0.0)  # N/m per skin-skull tendon
+    tendon_damping: float = _f(TendonMaterial.damping_ns_per_m, lo=0.0)  # N s/m per tendon
+    tendon_max_stretch_m: float = _f(TendonMaterial.max_stretch_m, lo=0.0, lo_open=True)  # before the limit
 
     def __post_init__(self) -> None:
         _validate_fields(self, "head")

@@ -140,6 +140,9 @@ def add_skull(spec: mujoco.MjSpec, shape: SkullShape, rest_jaw_deg: float, *, co
     )
     for part in shape.mandible:
         _add_part(mandible, part, tmj, collision_bits)
+    # The skull has no joint, so MuJoCo's parent filter (which spares the world) does not separate it
+    # from its child: exclude the pair explicitly, or the jaw would jam against the upper skull.
+    spec.add_exclude(bodyname1="skull", bodyname2="mandible")
     act = spec.add_actuator(name="jaw", target="jaw", trntype=mujoco.mjtTrn.mjTRN_JOINT)
     act.set_to_position(kp=jaw.kp_nm_per_rad, kv=jaw.kv_nms_per_rad)
     act.ctrlrange = [0.0, max_open]

@@ -1,0 +1,145 @@
+"""The engine interface: a batch of planned trajectories in, per-step traces and statuses out.
+
+Every engine (cpu, mjx, warp) takes the same compiled :class:`~mjxbite.scene.Scene` and
+:class:`~mjxbite.trajectory.TrajectoryBatch` and returns an :class:`EngineResult` whose traces are made by
+:func:`mjxbite.metrics.step_traces`, so users read the same metric names whichever engine ran. Engines
+know nothing of HDF5.
+
+Instability is labelled, never recorded as data: NaN/Inf in the readout, kinetic energy past
+``MAX_KINETIC_ENERGY_J``, spoon-head penetration past ``MAX_PENETRATION_M``, MuJoCo warnings (C MuJoCo
+silently resets after ``mjWARN_BADQACC``), buffer overflow on the GPU. A labelled trajectory keeps its
+traces up to the failing step and zeros after it; the rest of the batch carries on.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, step_traces
+from mjxbite.scene import Scene
+from mjxbite.schema import TRACE_FIELDS, Status
+from mjxbite.trajectory import TrajectoryBatch
+
+__all__ = [
+    "MAX_KINETIC_ENERGY_J",
+    "MAX_PENETRATION_M",
+    "Engine",
+    "EngineError",
+    "EngineResult",
+    "TraceBuffer",
+    "readout_faults",
+]
+
+#: A 5 kg head moving as a whole at 3 m/s has ~22 J: far beyond anything a bite transfer does.
+MAX_KINETIC_ENERGY_J = 20.0
+#: The spoon sinking 15 mm into a contact means the contact solver has lost the plot.
+MAX_PENETRATION_M = 0.015
+
+Progress = Callable[[int], None]  # called with the number of world-steps just completed
+
+
+class EngineError(RuntimeError):
+    """An engine cannot run this scene (the message names the unsupported feature)."""
+
+
+@dataclass
+class EngineResult:
+    """Traces (``schema.TRACE_FIELDS``, each (B, T, ...)) and one status per trajectory."""
+
+    traces: dict[str, np.ndarray]
+    status: np.ndarray
+    failed_step: np.ndarray
+    messages: list[str]
+    compile_s: float = 0.0
+    run_s: float = 0.0
+    device: str = "cpu"
+    notes: list[str] = field(default_factory=list)
+
+
+def readout_faults(sensordata: np.ndarray, layout: ReadoutLayout) -> tuple[np.ndarray, list[str]]:
+    """First failing step per trajectory (-1 if none) and why, from sensordata (B, T, nsensordata)."""
+    batch = sensordata.shape[0]
+    slots = layout.contact_slots
+    dist = sensordata[..., layout.contact_adr : layout.contact_adr + slots * SLOT_WIDTH]
+    dist = dist.reshape(*sensordata.shape[:-1], slots, SLOT_WIDTH)[..., 4]
+    checks = (
+        ("non-finite state (NaN/Inf)", ~np.isfinite(sensordata).all(axis=-1)),
+        ("kinetic energy blow-up", sensordata[..., layout.kinetic_adr] > MAX_KINETIC_ENERGY_J),
+        ("penetration beyond bound", (dist < -MAX_PENETRATION_M).any(axis=-1)),
+    )
+    first = np.full(batch, -1, dtype=np.int64)
+    why = [""] * batch
+    for reason, bad in checks:
+        hit = bad.any(axis=1)
+        step = np.where(hit, bad.argmax(axis=1), -1)
+        for b in np.flatnonzero(hit):
+            if first[b] < 0 or step[b] < first[b]:
+                first[b], why[b] = step[b], reason
+    return first, why
+
+
+class TraceBuffer:
+    """Full-length traces for a batch, filled chunk by chunk from sensordata."""
+
+    def __init__(self, scene: Scene, plan: TrajectoryBatch) -> None:
+        batch, nstep = plan.spoon_pos.shape[:2]
+        self.scene = scene
+        self.plan = plan
+        self.layout = scene.layout
+        self.traces = {
+            name: np.zeros((batch, nstep, *shape), dtype) for name, (shape, dtype) in TRACE_FIELDS.items()
+        }
+        self.status = np.full(batch, int(Status.OK), dtype=np.int64)
+        self.failed_step = np.full(batch, -1, dtype=np.int64)
+        self.messages = [""] * batch
+
+    def add(self, rows: np.ndarray | slice, start: int, sensordata: np.ndarray) -> None:
+        """Reduce sensordata (b, t, ns) for trajectories ``rows`` and steps ``start:start+t``."""
+        stop = start + sensordata.shape[1]
+        chunk = step_traces(
+            sensordata,
+            self.layout,
+            self.plan.spoon_pos[rows, start:stop],
+            self.plan.phase[rows, start:stop],
+            self.scene.lip_zone_depth_m,
+        )
+        first, why = readout_faults(sensordata, self.layout)
+        idx = np.arange(self.status.size)[rows]
+        for name, values in chunk.items():
+            self.traces[name][rows, start:stop] = values
+        for k in np.flatnonzero(first >= 0):
+            step = start + int(first[k])
+            self.fail(int(idx[k]), step, Status.DIVERGED, f"{why[k]} at step {step}")
+
+    def fail(self, row: int, step: int, status: Status, message: str) -> None:
+        """Label a trajectory and blank its traces from the failing step on (never keep garbage)."""
+        if self.status[row] != Status.OK and self.failed_step[row] <= step:
+            return
+        self.status[row] = int(status)
+        self.failed_step[row] = step
+        self.messages[row] = message
+        for name, values in self.traces.items():
+            if name != "phase":
+                values[row, step:] = 0
+
+    def result(self, **kw) -> EngineResult:
+        return EngineResult(self.traces, self.status, self.failed_step, self.messages, **kw)
+
+
+class Engine(abc.ABC):
+    """One way of simulating a batch. Subclasses register themselves in ``mjxbite.engines.ENGINES``."""
+
+    name: str = ""
+
+    @classmethod
+    @abc.abstractmethod
+    def unsupported(cls, scene: Scene) -> str | None:
+        """Why this engine cannot run ``scene`` (None if it can). Cheap: no compilation."""
+
+    @abc.abstractmethod
+    def run(self, scene: Scene, plan: TrajectoryBatch, progress: Progress | None = None) -> EngineResult:
+        """Simulate every trajectory of ``plan`` on ``scene``."""

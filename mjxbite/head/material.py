@@ -1,0 +1,43 @@
+"""Change a built head's material and tendons without re-meshing.
+
+Young's modulus, Poisson's ratio, mass and tendon viscoelasticity do not move a single vertex, so a
+material study reuses the head's mesh and skinning map (same contacts, same tendons) and only edits the
+spec: one mesh per resolution, any number of materials.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+
+import mujoco
+
+from mjxbite.head.build import FLEX_NAME, BuiltHead, SoftMaterial
+from mjxbite.head.skinning import TendonMaterial
+
+__all__ = ["apply_material", "with_material"]
+
+
+def apply_material(spec: mujoco.MjSpec, material: SoftMaterial, tendon: TendonMaterial) -> None:
+    """Set the flex material, spread ``material.mass_kg`` evenly over the vertices, set every skin tendon."""
+    flex = (
+        spec.flex(FLEX_NAME) if hasattr(spec, "flex") else next(f for f in spec.flexes if f.name == FLEX_NAME)
+    )
+    flex.young = material.young_pa
+    flex.poisson = material.poisson
+    flex.damping = material.damping
+    vertex_bodies = [b for b in spec.bodies if b.name.startswith(f"{FLEX_NAME}_")]
+    for body in vertex_bodies:
+        body.mass = material.mass_kg / len(vertex_bodies)
+    for t in spec.tendons:
+        if t.name.startswith("skin_"):
+            t.stiffness = [tendon.stiffness_n_per_m, 0.0, 0.0]
+            t.damping = [tendon.damping_ns_per_m, 0.0, 0.0]
+            t.range = [0.0, tendon.max_stretch_m]
+
+
+def with_material(head: BuiltHead, material: SoftMaterial, tendon: TendonMaterial) -> BuiltHead:
+    """A copy of ``head`` with another material and tendon set (same mesh, same skinning)."""
+    spec = head.spec()
+    apply_material(spec, material, tendon)
+    info = {**head.info, "material": asdict(material), "tendon": asdict(tendon)}
+    return BuiltHead(spec.to_xml(), info, head.surface, head.tets)

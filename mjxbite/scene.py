@@ -1,0 +1,441 @@
+"""Scene tiers: one compiled MuJoCo model per sweep, chosen by what the question needs.
+
+- ``mocap``: kinematic (mocap) spoon + soft head. No arm dynamics: the spoon follows the plan exactly.
+- ``arm``: xArm-6 (or any registered arm) holding the spoon on its flange + soft head; the arm's
+  position servos follow joint targets solved offline by differential IK.
+- ``rigid``: kinematic spoon + a rigid head proxy (boxes and capsules around a mouth opening, hinged
+  mandible); no flex, so MJX-JAX can run it.
+
+The head sits with its mouth frame at the world origin (world = mouth frame), so trajectories written in
+the mouth frame drive every head. Every trajectory of a grid differs only through per-step arrays
+(``ctrl``, ``mocap_pos``, ``mocap_quat``): a tier compiles once per sweep.
+
+Only the spoon makes contacts: the flex and the skull never touch each other after skinning, arm geoms
+collide with nothing, so every contact the engines see is a spoon-head contact.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+from mjxbite.head.build import HEAD_BITS, SKULL_BITS, BuiltHead
+from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout
+from mjxbite.trajectory import TrajectoryBatch
+
+if TYPE_CHECKING:
+    from mjxbite.config import SweepConfig
+
+__all__ = [
+    "TIERS",
+    "Controls",
+    "controls_for",
+    "readout_layout",
+    "scene_from_config",
+    "Scene",
+    "SceneError",
+    "SceneOptions",
+    "SpoonShape",
+    "build_scene",
+]
+
+SPOON_BODY = "spoon"
+SPOON_SITE = "spoon_tip"
+CONTACT_SENSOR = "spoon_contacts"
+NET_SENSOR = "spoon_netforce"
+JAW_SENSOR = "jaw_angle"
+TIP_POS_SENSOR = "spoon_tip_pos"
+KINETIC_SENSOR = "kinetic_energy"
+#: Arm base in the mouth/world frame: in front of and below the mouth, facing it, within easy reach.
+ARM_BASE_POS = (0.42, 0.0, -0.30)
+
+
+class SceneError(ValueError):
+    """A scene that cannot be built from the given head and options."""
+
+
+@dataclass(frozen=True)
+class SpoonShape:
+    """A teaspoon-like feeding spoon: 60 x 40 x 10 mm bowl on a straight handle, ~30 g of steel."""
+
+    bowl_length_m: float = 0.060
+    bowl_width_m: float = 0.040
+    bowl_depth_m: float = 0.010
+    handle_length_m: float = 0.120
+    handle_radius_m: float = 0.004
+    mass_kg: float = 0.030
+
+
+@dataclass(frozen=True)
+class SceneOptions:
+    """Physics options of a scene (the config's ``[scene]`` section maps onto this)."""
+
+    tier: str = "mocap"
+    timestep_s: float = 1e-3
+    integrator: str = "discrete"
+    solver: str = "CG"
+    iterations: int = 50
+    tolerance: float = 1e-8
+    gravity: bool = True
+    contact_slots: int = 32
+    robot: str = "xarm6"
+    spoon: SpoonShape = field(default_factory=SpoonShape)
+
+
+@dataclass
+class Scene:
+    """A compiled scene and how per-step arrays reach it."""
+
+    tier: str
+    model: mujoco.MjModel
+    head_info: dict
+    options: SceneOptions
+    jaw_actuator: int
+    mocap_id: int | None  # the spoon's mocap index (kinematic tiers)
+    arm_actuators: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    arm_qpos_adr: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    init_qpos: np.ndarray | None = None
+    xml: str = ""  # the scene as MJCF, for provenance
+    layout: ReadoutLayout | None = None
+
+    @property
+    def has_flex(self) -> bool:
+        return self.model.nflex > 0
+
+    @property
+    def lip_zone_depth_m(self) -> float:
+        return float(self.head_info.get("lip_zone_depth_m", 0.012))
+
+    def initial_state(self) -> np.ndarray:
+        """Full physics state at t = 0 (the arm, if any, already at its start configuration)."""
+        data = mujoco.MjData(self.model)
+        if self.init_qpos is not None:
+            data.qpos[:] = self.init_qpos
+        mujoco.mj_forward(self.model, data)
+        size = mujoco.mj_stateSize(self.model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        state = np.empty(size)
+        mujoco.mj_getState(self.model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        return state
+
+
+def _add_spoon_geoms(body: mujoco.MjsBody, shape: SpoonShape, contype: int) -> None:
+    """Bowl as a box with a rounded (capsule) tip, handle as a capsule; spoon frame origin at the tip."""
+    half_w = shape.bowl_width_m / 2
+    half_d = shape.bowl_depth_m / 2
+    tip_r = half_d
+    box_len = shape.bowl_length_m - tip_r
+    common = {"contype": contype, "conaffinity": contype, "condim": 3, "friction": [0.4, 0.005, 0.0001]}
+    steel = [0.75, 0.77, 0.8, 1.0]
+    body.add_geom(
+        name="spoon_bowl",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[box_len / 2, half_w, half_d],
+        pos=[-tip_r - box_len / 2, 0, 0],
+        rgba=steel,
+        **common,
+    )
+    body.add_geom(
+        name="spoon_rim",
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        size=[tip_r, 0, 0],
+        fromto=[-tip_r, -half_w + tip_r, 0, -tip_r, half_w - tip_r, 0],
+        rgba=steel,
+        **common,
+    )
+    start = -shape.bowl_length_m
+    body.add_geom(
+        name="spoon_handle",
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        size=[shape.handle_radius_m, 0, 0],
+        fromto=[start, 0, 0, start - shape.handle_length_m, 0, 0],
+        rgba=steel,
+        **common,
+    )
+    body.add_site(name=SPOON_SITE, size=[0.002, 0, 0], rgba=[1, 0, 0, 1])
+
+
+def _spoon_inertial(body: mujoco.MjsBody, shape: SpoonShape) -> None:
+    # Geom-derived inertia would weigh the solid box as a solid block: give the real mass explicitly.
+    body.explicitinertial = True
+    body.mass = shape.mass_kg
+    body.ipos = [-shape.bowl_length_m * 0.9, 0, 0]
+    length = shape.bowl_length_m + shape.handle_length_m
+    body.inertia = [1e-6, shape.mass_kg * length**2 / 12, shape.mass_kg * length**2 / 12]
+
+
+def _add_sensors(spec: mujoco.MjSpec, options: SceneOptions, has_jaw: bool) -> None:
+    # Sensors are the engine-neutral readout: C MuJoCo, rollout and MuJoCo Warp all fill sensordata.
+    spec.add_sensor(
+        name=CONTACT_SENSOR,
+        type=mujoco.mjtSensor.mjSENS_CONTACT,
+        objtype=mujoco.mjtObj.mjOBJ_BODY,
+        objname=SPOON_BODY,
+        intprm=[_contact_dataspec("found", "force", "dist", "pos"), 2, options.contact_slots],  # maxforce
+        dim=options.contact_slots * 8,
+    )
+    spec.add_sensor(
+        name=NET_SENSOR,
+        type=mujoco.mjtSensor.mjSENS_CONTACT,
+        objtype=mujoco.mjtObj.mjOBJ_BODY,
+        objname=SPOON_BODY,
+        intprm=[_contact_dataspec("force"), 3, 1],  # netforce
+        dim=3,
+    )
+    if has_jaw:
+        spec.add_sensor(
+            name=JAW_SENSOR,
+            type=mujoco.mjtSensor.mjSENS_JOINTPOS,
+            objtype=mujoco.mjtObj.mjOBJ_JOINT,
+            objname="jaw",
+        )
+    spec.add_sensor(
+        name=TIP_POS_SENSOR,
+        type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+        objtype=mujoco.mjtObj.mjOBJ_SITE,
+        objname=SPOON_SITE,
+    )
+    spec.add_sensor(name=KINETIC_SENSOR, type=mujoco.mjtSensor.mjSENS_E_KINETIC)
+
+
+_CONDATA = ("found", "force", "torque", "dist", "pos", "normal", "tangent")
+
+
+def _contact_dataspec(*names: str) -> int:
+    return sum(1 << _CONDATA.index(n) for n in names)
+
+
+def _set_options(spec: mujoco.MjSpec, options: SceneOptions, has_flex: bool) -> None:
+    integrators = {
+        "discrete": mujoco.mjtIntegrator.mjINT_DISCRETE,
+        "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+        "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+    }
+    solvers = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON}
+    if options.integrator not in integrators:
+        raise SceneError(f"integrator {options.integrator!r}: choose one of {sorted(integrators)}")
+    if options.solver not in solvers:
+        raise SceneError(f"solver {options.solver!r}: choose one of {sorted(solvers)}")
+    if has_flex and options.integrator == "implicitfast":
+        raise SceneError("MuJoCo 4 does not integrate flex elasticity implicitly: use 'discrete' or 'Euler'")
+    spec.option.timestep = options.timestep_s
+    spec.option.integrator = integrators[options.integrator]
+    spec.option.solver = solvers[options.solver]
+    spec.option.iterations = options.iterations
+    spec.option.tolerance = options.tolerance
+    spec.option.gravity = [0, 0, -9.81] if options.gravity else [0, 0, 0]
+    spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+
+
+def _mocap_spoon(spec: mujoco.MjSpec, options: SceneOptions) -> None:
+    spoon = spec.worldbody.add_body(name=SPOON_BODY, mocap=True, pos=[0.05, 0, 0], quat=[0, 0, 0, 1])
+    _add_spoon_geoms(spoon, options.spoon, HEAD_BITS | SKULL_BITS)
+
+
+def readout_layout(model: mujoco.MjModel) -> ReadoutLayout:
+    """Sensor addresses of the readout that :mod:`mjxbite.metrics` reduces."""
+
+    def adr(name: str) -> int:
+        return int(model.sensor_adr[model.sensor(name).id])
+
+    slots = int(model.sensor_dim[model.sensor(CONTACT_SENSOR).id]) // SLOT_WIDTH
+    return ReadoutLayout(
+        contact_adr=adr(CONTACT_SENSOR),
+        contact_slots=slots,
+        net_adr=adr(NET_SENSOR),
+        jaw_adr=adr(JAW_SENSOR),
+        tip_pos_adr=adr(TIP_POS_SENSOR),
+        kinetic_adr=adr(KINETIC_SENSOR),
+        nsensordata=int(model.nsensordata),
+    )
+
+
+def _compile(spec: mujoco.MjSpec) -> mujoco.MjModel:
+    try:
+        return spec.compile()
+    except ValueError as exc:
+        raise SceneError(f"the scene does not compile: {exc}") from exc
+
+
+def _finish(tier: str, spec: mujoco.MjSpec, head_info: dict, options: SceneOptions, **kw) -> Scene:
+    _add_sensors(spec, options, has_jaw=True)
+    model = _compile(spec)
+    mocap = int(model.body_mocapid[model.body(SPOON_BODY).id])
+    return Scene(
+        tier=tier,
+        model=model,
+        head_info=head_info,
+        options=options,
+        jaw_actuator=model.actuator("jaw").id,
+        mocap_id=mocap if mocap >= 0 else None,
+        xml=spec.to_xml(),
+        layout=readout_layout(model),
+        **kw,
+    )
+
+
+def _build_mocap(head: BuiltHead, options: SceneOptions) -> Scene:
+    spec = head.spec()
+    _set_options(spec, options, has_flex=True)
+    _mocap_spoon(spec, options)
+    return _finish("mocap", spec, head.info, options)
+
+
+def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
+    from mjxbite.robot import build_arm_spec, get_robot
+    from mjxbite.robot.description import actuator_ids, joint_qpos_adr
+    from mjxbite.robot.ik import home_configuration
+
+    desc = get_robot(options.robot)
+    spec = head.spec()
+    _set_options(spec, options, has_flex=True)
+    arm = build_arm_spec(desc)
+    tool = mujoco.MjSpec()
+    spoon = tool.worldbody.add_body(name=SPOON_BODY)
+    # Spoon +x (handle -> tip) along the flange's +z (out of the flange), bowl up along flange +x.
+    spoon.quat = _quat_x_to_z()
+    spoon.pos = [0, 0, options.spoon.bowl_length_m + options.spoon.handle_length_m]
+    _add_spoon_geoms(spoon, options.spoon, HEAD_BITS | SKULL_BITS)
+    _spoon_inertial(spoon, options.spoon)
+    spoon.gravcomp = 1.0  # the arm controller knows its payload
+    arm.attach(tool, site=arm.site("flange"), prefix="")
+    frame = spec.worldbody.add_frame(pos=list(ARM_BASE_POS), quat=[0, 0, 0, 1])  # base faces -x
+    spec.attach(arm, frame=frame, prefix="arm_")
+    _add_sensors(spec, options, has_jaw=True)
+    model = _compile(spec)
+    qadr = joint_qpos_adr(model, desc, prefix="arm_")
+    acts = actuator_ids(model, desc, prefix="arm_")
+    home_pos, home_quat = _home_pose()
+    q, pos_err, _ = home_configuration(model, SPOON_SITE, home_pos, home_quat)
+    if pos_err > 1e-3:
+        raise SceneError(
+            f"robot {options.robot!r} cannot reach the start pose (error {pos_err * 1000:.1f} mm)"
+        )
+    init = model.qpos0.copy()
+    init[qadr] = q
+    return Scene(
+        tier="arm",
+        model=model,
+        head_info=head.info,
+        options=options,
+        jaw_actuator=model.actuator("jaw").id,
+        mocap_id=None,
+        arm_actuators=acts,
+        arm_qpos_adr=qadr,
+        init_qpos=init,
+        xml=spec.to_xml(),
+        layout=readout_layout(model),
+    )
+
+
+def _quat_x_to_z() -> list[float]:
+    # Rotation taking +x to +z and +z to -x: -90 deg about y.
+    return [math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0]
+
+
+def _home_pose() -> tuple[np.ndarray, np.ndarray]:
+    from mjxbite.trajectory import BiteParameters, TrajectoryTiming, plan_batch
+
+    plan = plan_batch([BiteParameters(90, 50, 90, 0)], TrajectoryTiming(), 0.01)
+    return plan.spoon_pos[0, 0], plan.spoon_quat[0, 0]
+
+
+def _build_rigid(head: BuiltHead, options: SceneOptions) -> Scene:
+    from mjxbite.head.rigid import rigid_head_spec
+
+    spec = rigid_head_spec(head.info)
+    _set_options(spec, options, has_flex=False)
+    _mocap_spoon(spec, options)
+    return _finish("rigid", spec, head.info, options)
+
+
+#: Tier registry: name -> builder. A new tier is a new entry, not a new branch.
+TIERS: dict[str, Callable[[BuiltHead, SceneOptions], Scene]] = {
+    "mocap": _build_mocap,
+    "arm": _build_arm,
+    "rigid": _build_rigid,
+}
+
+
+def build_scene(head: BuiltHead, options: SceneOptions | None = None) -> Scene:
+    """Compile the scene of ``options.tier`` around ``head``."""
+    options = options or SceneOptions()
+    if options.tier not in TIERS:
+        raise SceneError(f"unknown tier {options.tier!r}: choose one of {sorted(TIERS)}")
+    return TIERS[options.tier](head, options)
+
+
+@dataclass(frozen=True)
+class Controls:
+    """Per-step arrays an engine feeds to the model: ctrl (B, T, nu), spoon mocap pose or None."""
+
+    ctrl: np.ndarray
+    mocap_pos: np.ndarray | None
+    mocap_quat: np.ndarray | None
+
+    @property
+    def nstep(self) -> int:
+        return self.ctrl.shape[1]
+
+    @property
+    def batch_size(self) -> int:
+        return self.ctrl.shape[0]
+
+
+def controls_for(scene: Scene, plan: TrajectoryBatch) -> Controls:
+    """Turn a trajectory plan into the per-step inputs of this scene's tier."""
+    model = scene.model
+    batch, nstep = plan.spoon_pos.shape[:2]
+    ctrl = np.zeros((batch, nstep, model.nu))
+    ctrl[:, :, scene.jaw_actuator] = plan.jaw_target_rad
+    if scene.mocap_id is not None:
+        return Controls(ctrl, plan.spoon_pos.astype(np.float64), plan.spoon_quat.astype(np.float64))
+    from mjxbite.robot import get_robot
+    from mjxbite.robot.control import servo_targets
+    from mjxbite.robot.ik import solve_batch
+
+    data = mujoco.MjData(model)
+    data.qpos[:] = scene.init_qpos
+    q, _, _ = solve_batch(
+        model,
+        data,
+        SPOON_SITE,
+        plan.spoon_pos,
+        plan.spoon_quat,
+        scene.init_qpos[scene.arm_qpos_adr],
+        stride=10,
+    )
+    ctrl[:, :, scene.arm_actuators] = servo_targets(q, plan.dt, get_robot(scene.options.robot))
+    return Controls(ctrl, None, None)
+
+
+def scene_from_config(cfg: SweepConfig) -> Scene:
+    """Config -> head (shipped, cached or a built folder, with the config's material) -> compiled scene."""
+    from mjxbite.head.build import HeadOptions, SoftMaterial, default_head, load_head
+    from mjxbite.head.material import with_material
+    from mjxbite.head.skinning import TendonMaterial
+
+    hc = cfg.head
+    head = default_head(HeadOptions(vertices=hc.vertices)) if hc.source == "default" else load_head(hc.source)
+    young, poisson = hc.effective_material()
+    base = SoftMaterial()
+    material = SoftMaterial(young_pa=young, poisson=poisson, mass_kg=hc.mass_kg, damping=base.damping)
+    tendon = TendonMaterial(hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m)
+    head = with_material(head, material, tendon)
+    sc = cfg.scene
+    options = SceneOptions(
+        tier=sc.tier,
+        timestep_s=sc.timestep_s,
+        integrator=sc.integrator,
+        solver=sc.solver,
+        iterations=sc.iterations,
+        tolerance=sc.tolerance,
+        gravity=sc.gravity,
+        contact_slots=sc.contact_slots,
+        robot=sc.robot,
+    )
+    return build_scene(head, options)
