@@ -47,18 +47,23 @@ def select_engine(
     scene: Scene,
     *,
     workers: int = 0,
+    strict: bool = False,
     has_cuda: Callable[[], bool] = cuda_available,
 ) -> tuple[Engine, str]:
     """Pick the engine for ``scene``; returns it and a one-line reason to print.
 
     ``auto``: MuJoCo Warp for a soft (flex) scene on a CUDA device, MJX-JAX for a rigid scene on a GPU,
-    C MuJoCo otherwise. An explicitly requested engine that cannot run the scene raises EngineError.
+    C MuJoCo otherwise. An explicitly requested engine that cannot run the scene falls back to cpu with
+    the reason, or raises EngineError when ``strict`` (the user insisted).
     """
     if requested != "auto":
         cls = _engine_class(requested)
         why = cls.unsupported(scene)
         if why:
-            raise EngineError(f"engine {requested!r} cannot run the {scene.tier} scene: {why}")
+            message = f"engine {requested!r} cannot run the {scene.tier} scene: {why}"
+            if strict:
+                raise EngineError(message)
+            return make_engine("cpu", workers=workers), f"engine cpu ({message}; falling back to cpu)"
         kwargs = {"workers": workers} if requested == "cpu" else {}
         return cls(**kwargs), f"engine {requested} (requested)"
     if has_cuda():
