@@ -215,6 +215,7 @@ def plan_batch(
     dt: float,
     max_insertion_depth_mm: float | None = None,
     dtype: np.dtype | type = np.float64,
+    pad_to: int | None = None,
 ) -> TrajectoryBatch:
     """Plan B open-loop bite transfers on a common step grid.
 
@@ -226,6 +227,11 @@ def plan_batch(
 
     ``dtype`` applies to ``spoon_pos``, ``spoon_quat`` and ``jaw_target_rad`` (float32 halves memory for
     large sweeps); the plan itself is computed in float64.
+
+    ``pad_to`` sets the common step count T (padding with DONE steps that hold the home pose) so that
+    batches planned separately share one T, e.g. the longest trajectory of a whole sweep; it must be at
+    least the longest trajectory of this call (``ValueError`` otherwise). A trajectory's arrays do not
+    depend on its batch-mates, only on T.
     """
     try:
         dt_ok = math.isfinite(float(dt)) and float(dt) > 0
@@ -274,6 +280,13 @@ def plan_batch(
     seg_end = np.cumsum(nsteps, axis=1)
     seg_start = seg_end - nsteps
     nstep = int(seg_end[:, -1].max())
+    if pad_to is not None:
+        if isinstance(pad_to, bool) or not isinstance(pad_to, int | np.integer):
+            raise ValueError(f"pad_to={pad_to!r} must be an int")
+        if pad_to < nstep:
+            i = int(np.argmax(seg_end[:, -1]))
+            raise ValueError(f"pad_to={pad_to} is shorter than trajectory {i}, which needs {nstep} steps")
+        nstep = int(pad_to)
 
     # Sum of per-segment increments: before its window a segment contributes 0, after it the full change,
     # inside it the quintic profile, with the last step of the window landing exactly on the end pose.

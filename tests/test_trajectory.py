@@ -197,6 +197,20 @@ def test_mixed_batch_common_length_and_done_padding(batch):
     np.testing.assert_array_equal(solo.phase[0], batch.phase[1, :n])
 
 
+def test_pad_to_gives_the_sweep_step_count(batch):
+    # Batches planned separately with pad_to = the sweep's longest trajectory equal one whole-grid plan.
+    parts = [plan_batch(CASES[a:b], TIMING, DT, pad_to=batch.nstep) for a, b in ((0, 2), (2, 5))]
+    for name in ("spoon_pos", "spoon_quat", "jaw_target_rad", "phase"):
+        joined = np.concatenate([getattr(p, name) for p in parts])
+        np.testing.assert_array_equal(joined, getattr(batch, name))
+    longer = plan_batch(CASES[:1], TIMING, DT, pad_to=batch.nstep + 7)
+    assert longer.nstep == batch.nstep + 7 and np.all(longer.phase[0, batch.nstep :] == Phase.DONE)
+    with pytest.raises(ValueError, match="pad_to=10 is shorter than trajectory"):
+        plan_batch(CASES, TIMING, DT, pad_to=10)
+    with pytest.raises(ValueError, match="must be an int"):
+        plan_batch(CASES, TIMING, DT, pad_to=3.5)
+
+
 def test_inputs_and_float32():
     objs = [BiteParameters(*row) for row in CASES]
     b64 = plan_batch(objs, TIMING, DT)
