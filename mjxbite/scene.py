@@ -1,6 +1,6 @@
 """Scene tiers: one compiled MuJoCo model per sweep, chosen by what the question needs.
 
-- ``mocap``: kinematic (mocap) spoon + soft head. No arm dynamics: the spoon follows the plan exactly.
+- ``mocap``: kinematic spoon (welded to a mocap target) + soft head. No arm dynamics.
 - ``arm``: xArm-6 (or any registered arm) holding the spoon on its flange + soft head; the arm's
   position servos follow joint targets solved offline by differential IK.
 - ``rigid``: kinematic spoon + a rigid head proxy (boxes and capsules around a mouth opening, hinged
@@ -45,6 +45,7 @@ __all__ = [
 ]
 
 SPOON_BODY = "spoon"
+SPOON_TARGET = "spoon_target"
 SPOON_SITE = "spoon_tip"
 CONTACT_SENSOR = "spoon_contacts"
 NET_SENSOR = "spoon_netforce"
@@ -159,13 +160,15 @@ def _add_spoon_geoms(body: mujoco.MjsBody, shape: SpoonShape, contype: int) -> N
     body.add_site(name=SPOON_SITE, size=[0.002, 0, 0], rgba=[1, 0, 0, 1])
 
 
-def _spoon_inertial(body: mujoco.MjsBody, shape: SpoonShape) -> None:
-    # Geom-derived inertia would weigh the solid box as a solid block: give the real mass explicitly.
+def _spoon_inertial(body: mujoco.MjsBody, mass_kg: float, length_m: float) -> None:
+    # Geom-derived inertia would weigh the solid bowl box as a block of steel: give the mass explicitly,
+    # as a rod about its middle; the roll inertia gets the same floor as the others, since a near-zero
+    # roll inertia makes a stiff weld or servo unstable at a millisecond step.
     body.explicitinertial = True
-    body.mass = shape.mass_kg
-    body.ipos = [-shape.bowl_length_m * 0.9, 0, 0]
-    length = shape.bowl_length_m + shape.handle_length_m
-    body.inertia = [1e-6, shape.mass_kg * length**2 / 12, shape.mass_kg * length**2 / 12]
+    body.mass = mass_kg
+    body.ipos = [-length_m / 2, 0, 0]
+    rod = mass_kg * length_m**2 / 12
+    body.inertia = [rod / 4, rod, rod]
 
 
 def _add_sensors(spec: mujoco.MjSpec, options: SceneOptions, has_jaw: bool) -> None:
@@ -231,9 +234,28 @@ def _set_options(spec: mujoco.MjSpec, options: SceneOptions, has_flex: bool) -> 
     spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
 
 
+#: The kinematic spoon is a free body welded to its mocap target: contacts then act on real degrees of
+#: freedom (a mocap body against static geometry gives a constraint with no DoF and an arbitrary force),
+#: and the weld's give is that of a stiff position-controlled arm with ~1 kg of effective end mass.
+SPOON_EFFECTIVE_MASS_KG = 1.0
+SPOON_WELD_SOLREF = (0.01, 1.0)
+
+
 def _mocap_spoon(spec: mujoco.MjSpec, options: SceneOptions) -> None:
-    spoon = spec.worldbody.add_body(name=SPOON_BODY, mocap=True, pos=[0.05, 0, 0], quat=[0, 0, 0, 1])
+    start = {"pos": [0.05, 0, 0], "quat": [0, 0, 0, 1]}
+    spec.worldbody.add_body(name=SPOON_TARGET, mocap=True, **start)
+    spoon = spec.worldbody.add_body(name=SPOON_BODY, **start)
+    spoon.add_freejoint(name="spoon_free")
     _add_spoon_geoms(spoon, options.spoon, HEAD_BITS | SKULL_BITS)
+    _spoon_inertial(
+        spoon, SPOON_EFFECTIVE_MASS_KG, options.spoon.bowl_length_m + options.spoon.handle_length_m
+    )
+    spoon.gravcomp = 1.0
+    weld = spec.add_equality(
+        name="spoon_weld", type=mujoco.mjtEq.mjEQ_WELD, name1=SPOON_BODY, name2=SPOON_TARGET
+    )
+    weld.objtype = mujoco.mjtObj.mjOBJ_BODY
+    weld.solref = list(SPOON_WELD_SOLREF)
 
 
 def readout_layout(model: mujoco.MjModel) -> ReadoutLayout:
@@ -264,7 +286,7 @@ def _compile(spec: mujoco.MjSpec) -> mujoco.MjModel:
 def _finish(tier: str, spec: mujoco.MjSpec, head_info: dict, options: SceneOptions, **kw) -> Scene:
     _add_sensors(spec, options, has_jaw=True)
     model = _compile(spec)
-    mocap = int(model.body_mocapid[model.body(SPOON_BODY).id])
+    mocap = int(model.body_mocapid[model.body(SPOON_TARGET).id])
     return Scene(
         tier=tier,
         model=model,
@@ -300,7 +322,7 @@ def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
     spoon.quat = _quat_x_to_z()
     spoon.pos = [0, 0, options.spoon.bowl_length_m + options.spoon.handle_length_m]
     _add_spoon_geoms(spoon, options.spoon, HEAD_BITS | SKULL_BITS)
-    _spoon_inertial(spoon, options.spoon)
+    _spoon_inertial(spoon, options.spoon.mass_kg, options.spoon.bowl_length_m + options.spoon.handle_length_m)
     spoon.gravcomp = 1.0  # the arm controller knows its payload
     arm.attach(tool, site=arm.site("flange"), prefix="")
     frame = spec.worldbody.add_frame(pos=list(ARM_BASE_POS), quat=[0, 0, 0, 1])  # base faces -x

@@ -74,6 +74,11 @@ def select_engine(
             return make_engine("cpu", workers=workers), f"engine cpu (auto: {choice} not installed: {exc})"
         why = cls.unsupported(scene)
         if why is None:
-            return cls(), f"engine {choice} (auto: CUDA device found, {'flex' if scene.has_flex else 'rigid'} scene)"
-        return make_engine("cpu", workers=workers), f"engine cpu (auto: {choice} cannot run this scene: {why})"
+            return (
+                cls(),
+                f"engine {choice} (auto: CUDA device found, {'flex' if scene.has_flex else 'rigid'} scene)",
+            )
+        return make_engine(
+            "cpu", workers=workers
+        ), f"engine cpu (auto: {choice} cannot run this scene: {why})"
     return make_engine("cpu", workers=workers), "engine cpu (auto: no CUDA device)"

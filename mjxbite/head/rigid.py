@@ -58,7 +58,7 @@ def rigid_head_spec(head_info: dict) -> mujoco.MjSpec:
     spec.compiler.degree = False
     spec.modelname = "mjxbite_rigid_head"
     skull = spec.worldbody.add_body(name="skull")
-    half_w, half_h = 0.025, 0.012  # cavity half width and half height at the rest opening
+    half_w, half_h = 0.025, 0.018  # cavity half width and half height at the rest opening
     _lip(skull, "upper_lip", -0.004, half_h + 0.006, 0.022)
     _box(skull, "face_upper", (0.04, 0.06, 0.05), (-0.036, 0.0, half_h + 0.064))
     _box(skull, "palate", (depth / 2, half_w + 0.005, 0.01), (-depth / 2, 0.0, half_h + 0.01))

@@ -1,0 +1,141 @@
+"""MuJoCo Warp: the whole batch as ``nworld`` worlds on one GPU (or Warp's CPU device, slowly).
+
+One ``put_model`` per scene; the per-step inputs of every world (ctrl, spoon mocap pose) live on the device
+as (T, nworld, ...) arrays and a step counter on the device indexes them, so one captured CUDA graph
+(inputs -> ``mjw.step`` -> record sensordata -> counter + 1) is replayed T times with no host round trip
+per step. Sensordata is recorded into a device ring of ``chunk_steps`` steps and copied to the host once
+per chunk, where :mod:`mjxbite.metrics` reduces it exactly as for every other engine.
+
+Solver and integrator: use ``discrete`` + CG. On MuJoCo Warp 4.0.0 elastic flex gave NaN from the first
+step with Newton, and by step 100 with Euler, where C MuJoCo stayed finite (``docs/equivalence.md``).
+Contact and constraint buffers are sized from the readout's slot count with a margin; any world that
+overflows them is labelled OVERFLOW (overflow can silently turn into NaN otherwise).
+"""
+
+from __future__ import annotations
+
+import time
+
+import mujoco
+import numpy as np
+
+from mjxbite.engines.base import Engine, EngineError, EngineResult, Progress, TraceBuffer
+from mjxbite.scene import Scene, controls_for
+from mjxbite.schema import Status
+from mjxbite.trajectory import TrajectoryBatch
+
+__all__ = ["WarpEngine"]
+
+
+class WarpEngine(Engine):
+    """MuJoCo Warp over the batch; CUDA graph capture on a GPU."""
+
+    name = "warp"
+
+    def __init__(
+        self, device: str | None = None, chunk_steps: int = 250, contact_margin: float = 4.0
+    ) -> None:
+        self.device_name = device
+        self.chunk_steps = chunk_steps
+        self.contact_margin = contact_margin
+
+    @classmethod
+    def unsupported(cls, scene: Scene) -> str | None:
+        try:
+            import mujoco_warp  # noqa: F401
+        except ImportError:
+            return 'mujoco-warp is not installed (pip install -e ".[gpu]")'
+        if scene.model.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON and scene.has_flex:
+            return "Newton with elastic flex gives NaN on MuJoCo Warp 4.0.0: use solver CG"
+        return None
+
+    def run(self, scene: Scene, plan: TrajectoryBatch, progress: Progress | None = None) -> EngineResult:
+        import mujoco_warp as mjw
+        import warp as wp
+
+        wp.config.quiet = True
+        device = wp.get_device(self.device_name)
+        model = scene.model
+        controls = controls_for(scene, plan)
+        nworld, nstep = controls.batch_size, controls.nstep
+        t_compile = time.perf_counter()
+        data0 = mujoco.MjData(model)
+        mujoco.mj_setState(model, data0, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        mujoco.mj_forward(model, data0)
+        slots = scene.layout.contact_slots
+        nconmax = int(self.contact_margin * slots)
+        njmax = int(4 * nconmax + model.ntendon + model.njnt + model.nv // 4)
+        with wp.ScopedDevice(device):
+            try:
+                m = mjw.put_model(model)
+            except NotImplementedError as exc:
+                raise EngineError(f"MuJoCo Warp cannot run this scene: {exc}") from exc
+
+            def fresh_data():
+                return mjw.put_data(model, data0, nworld=nworld, nconmax=nconmax, njmax=njmax)
+
+            from mjxbite.engines.warp_kernels import advance, apply_inputs, apply_mocap, record
+
+            step = wp.zeros(1, dtype=int)
+            ctrl_all = wp.array(np.ascontiguousarray(controls.ctrl.transpose(1, 0, 2)), dtype=float)
+            chunk = min(self.chunk_steps, nstep)
+            ring = wp.zeros((chunk, nworld, model.nsensordata), dtype=float)
+            has_mocap = scene.mocap_id is not None
+            if has_mocap:
+                pos_all = wp.array(np.ascontiguousarray(controls.mocap_pos.transpose(1, 0, 2)), dtype=wp.vec3)
+                # MuJoCo Warp keeps MuJoCo's wxyz order inside wp.quat: no reordering.
+                quat_all = wp.array(
+                    np.ascontiguousarray(controls.mocap_quat.transpose(1, 0, 2)), dtype=wp.quat
+                )
+
+            def one_step(d) -> None:
+                if model.nu:
+                    wp.launch(apply_inputs, dim=(nworld, model.nu), inputs=[step, ctrl_all, d.ctrl])
+                if has_mocap:
+                    wp.launch(
+                        apply_mocap,
+                        dim=nworld,
+                        inputs=[step, scene.mocap_id, pos_all, quat_all, d.mocap_pos, d.mocap_quat],
+                    )
+                mjw.step(m, d)
+                wp.launch(record, dim=(nworld, model.nsensordata), inputs=[step, chunk, d.sensordata, ring])
+                wp.launch(advance, dim=1, inputs=[step])
+
+            graph = None
+            if device.is_cuda:
+                # The first step compiles every kernel: take it on scratch data, then capture the graph
+                # on the data the run uses (a graph is bound to the arrays it was captured on).
+                one_step(fresh_data())
+                wp.synchronize()
+                step.zero_()
+                d = fresh_data()
+                with wp.ScopedCapture() as capture:
+                    one_step(d)
+                graph = capture.graph
+            else:
+                d = fresh_data()
+            compile_s = time.perf_counter() - t_compile
+
+            buffer = TraceBuffer(scene, plan)
+            t_run = time.perf_counter()
+            for start in range(0, nstep, chunk):
+                stop = min(start + chunk, nstep)
+                for _ in range(start, stop):
+                    if graph is not None:
+                        wp.capture_launch(graph)
+                    else:
+                        one_step(d)
+                readout = ring.numpy()[: stop - start].transpose(1, 0, 2).astype(np.float64)
+                buffer.add(slice(None), start, readout)
+                overflow = d.overflow.numpy()
+                for world in np.flatnonzero(overflow):
+                    buffer.fail(
+                        int(world),
+                        start,
+                        Status.OVERFLOW,
+                        f"contact/constraint buffer overflow (mask {int(overflow[world])}) in steps {start}-{stop}",
+                    )
+                if progress:
+                    progress((stop - start) * nworld)
+            run_s = time.perf_counter() - t_run
+        return buffer.result(compile_s=compile_s, run_s=run_s, device=f"warp:{device.alias} ({device.name})")
