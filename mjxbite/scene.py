@@ -324,9 +324,11 @@ def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
     _add_spoon_geoms(spoon, options.spoon, HEAD_BITS | SKULL_BITS)
     _spoon_inertial(spoon, options.spoon.mass_kg, options.spoon.bowl_length_m + options.spoon.handle_length_m)
     spoon.gravcomp = 1.0  # the arm controller knows its payload
-    arm.attach(tool, site=arm.site("flange"), prefix="")
     frame = spec.worldbody.add_frame(pos=list(ARM_BASE_POS), quat=[0, 0, 0, 1])  # base faces -x
     spec.attach(arm, frame=frame, prefix="arm_")
+    # The tool goes on after the arm is in the scene: attached to the arm first, it would take the arm's
+    # prefix ("arm_spoon"), and the sensors and engines look the spoon up by its own name.
+    spec.attach(tool, site=spec.site("arm_flange"), prefix="")
     _add_sensors(spec, options, has_jaw=True)
     model = _compile(spec)
     qadr = joint_qpos_adr(model, desc, prefix="arm_")
