@@ -40,7 +40,7 @@ class SurfaceError(ValueError):
 class CavityShape:
     """The oral cavity: a rounded box from the lips inward (mouth frame, metres)."""
 
-    depth_m: float = 0.095  # lip plane to the back of the cavity (>= 80 mm: a 60 mm bowl plus margin)
+    depth_m: float = 0.105  # lip plane to the back wall: the paper grid goes to d = 100 mm (>= 80 mm asked)
     half_width_m: float = 0.025
     half_height_m: float = 0.012  # at the rest (partly open) jaw pose
     rounding_m: float = 0.010
