@@ -88,15 +88,20 @@ def trajectory_metrics(
     ``contact_slots`` is the readout's K: f_t is a mean over min(count, K) contacts, so the summed normal
     force at a step is f_t * min(count, K).
     """
-    f = traces["force_mean_n"].astype(np.float64)
     phase = traces["phase"]
-    count = traces["contact_count"]
-    lip = traces["lip_force_n"].astype(np.float64)
+    # DONE steps are padding to the batch's (or sweep's) common length: they are not part of the
+    # trajectory, so a trajectory's metrics do not depend on the other trajectories it is run with.
+    live = phase != int(Phase.DONE)
+    f = np.where(live, traces["force_mean_n"].astype(np.float64), 0.0)
+    count = np.where(live, traces["contact_count"], 0)
+    lip = np.where(live, traces["lip_force_n"].astype(np.float64), 0.0)
     out: dict[str, np.ndarray] = {
         "peak_force_n": f.max(axis=1),
         "total_force_n": f.sum(axis=1),
         "impulse_n_s": f.sum(axis=1) * dt,
-        "max_contact_force_n": traces["max_contact_force_n"].max(axis=1).astype(np.float64),
+        "max_contact_force_n": np.where(live, traces["max_contact_force_n"], 0)
+        .max(axis=1)
+        .astype(np.float64),
     }
     for name, phases in _PHASE_GROUPS.items():
         mask = np.isin(phase, [int(p) for p in phases])
@@ -114,5 +119,5 @@ def trajectory_metrics(
     jaw_closed = np.abs(traces["jaw_angle_rad"][rows, check]) <= bite_jaw_tolerance_rad
     lip_contact = lip[rows, check] > 0
     out["bite_detected"] = (jaw_closed & lip_contact).astype(np.float64)
-    out["max_spoon_error_mm"] = traces["spoon_error_mm"].max(axis=1).astype(np.float64)
+    out["max_spoon_error_mm"] = np.where(live, traces["spoon_error_mm"], 0).max(axis=1).astype(np.float64)
     return {name: np.asarray(out[name], dtype=np.float64) for name in METRIC_NAMES}

@@ -413,6 +413,55 @@ def _plot_traces(
     _save(fig, path, files)
 
 
+def plot_force_trace(
+    force: np.ndarray,
+    phase: np.ndarray | None,
+    dt: float | None,
+    path: Path | str,
+    *,
+    title: str = "",
+) -> Path:
+    """Save one f_t trace over time with its phases shaded (as in the report's trace figure) to ``path``.
+
+    ``force`` and ``phase`` are one trajectory's ``(nstep,)`` traces; DONE padding is cut off. Used by
+    ``python -m mjxbite.run --plot``.
+    """
+    path = Path(path)
+    f = np.asarray(force, dtype=float)
+    ph = None if phase is None else np.asarray(phase).astype(int)
+    n = f.size
+    if ph is not None:
+        live = np.flatnonzero(ph != int(Phase.DONE))
+        n = int(live[-1]) + 1 if live.size else n
+    step = dt if dt else 1.0
+    t = np.arange(n) * step
+    fig, ax = plt.subplots(figsize=(9.0, 3.2))
+    handles = []
+    if ph is not None:
+        seen: set[int] = set()
+        for s, e, p in _phase_runs(ph[:n]):
+            color = _PHASE_COLOR.get(Phase(p), "white") if p in Phase._value2member_map_ else "white"
+            ax.axvspan(s * step, e * step, color=color, alpha=0.6, lw=0)
+            seen.add(p)
+        handles = [
+            Patch(facecolor=_PHASE_COLOR[Phase(p)], alpha=0.6, label=Phase(p).name.lower())
+            for p in sorted(seen)
+            if p in Phase._value2member_map_
+        ]
+    ax.plot(t, f[:n], color="black", lw=1.0)
+    ax.set_xlabel("time (s)" if dt else "step (dt unknown)")
+    ax.set_ylabel("f_t (N)")
+    ax.set_xlim(0, max(t[-1] if n else 1.0, step))
+    ax.set_ylim(bottom=0)
+    if title:
+        ax.set_title(title, fontsize=9)
+    if handles:
+        ax.legend(handles=handles, loc="upper right", fontsize=7, ncol=len(handles), frameon=False)
+    fig.tight_layout()
+    _save(fig, path, [])
+    return path
+
+
 def _plot_peak_hist(vals: np.ndarray, threshold: float, share: float, path: Path, files: list[Path]) -> None:
     fig, ax = plt.subplots(figsize=(6.0, 3.4))
     ax.hist(vals, bins=min(40, max(5, vals.size // 3)), color="#4c72b0", edgecolor="white")
