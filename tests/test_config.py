@@ -82,7 +82,7 @@ def test_default_toml_is_default_config():
 def test_quick_is_small():
     cfg = load_config(SWEEPS / "quick.toml")
     assert 2 <= cfg.grid.n_points <= 4
-    assert cfg.head.vertices <= 200
+    assert cfg.head.vertices <= 342  # the shipped head: no fTetWild build in CI
     assert cfg.scene.timestep_s >= 1e-3
 
 

@@ -1,0 +1,743 @@
+"""Run a sweep: config -> scene (once) -> engine (once) -> batches -> metrics -> HDF5 store -> report.
+
+``python -m mjxbite.sweep [CONFIG.toml] --out RESULTS.h5 ...`` parses its arguments and calls
+:func:`run_sweep`, which does the work (``docs/sweeps.md``, "Running a sweep"):
+
+1. The config is compiled into one scene; the whole grid is checked against the head (a depth past the
+   oral cavity is an input error naming the point, raised before anything is written) and planned in
+   chunks only to find the sweep's step count T (the longest trajectory), so memory stays bounded.
+2. One engine is chosen for the sweep (its one-line reason is printed and stored).
+3. The pending trajectories are split into batches (``run.batch_size``; 0 = all). Each batch is planned
+   with ``pad_to=T``, simulated, reduced to metrics and written to the store at once (streamed), so at
+   most one batch of traces is in memory and a killed sweep loses at most the batches in flight.
+4. With ``ray_address`` the batches go to Ray actors, each of which compiles the scene once from the
+   config text; the driver alone writes the file, in arrival order. A trajectory's plan depends only on
+   its own parameters and T, so the results equal a single-machine run on the same engine.
+
+The run options (engine, batch size, workers, Ray) are arguments, not part of the stored config: a
+sweep may be resumed with another batch size or on a cluster, but not with another engine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import datetime as _dt
+import hashlib
+import importlib.metadata
+import math
+import os
+import platform
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mjxbite import __version__
+from mjxbite.config import SweepConfig, config_to_toml, default_config, expand_variants, load_config
+from mjxbite.schema import PARAMETER_NAMES
+
+__all__ = [
+    "AUTO",
+    "BatchOutcome",
+    "SweepSummary",
+    "default_out",
+    "main",
+    "provenance",
+    "run_sweep",
+    "simulate_points",
+    "sweep_nstep",
+    "validate_grid",
+]
+
+#: ``report_dir`` default: the report goes into ``<out stem>_report/`` next to the results file.
+AUTO = "auto"
+#: Trajectories planned at once while looking for the sweep's step count (bounds memory).
+PLAN_CHUNK = 256
+#: Packages whose versions go into the provenance (those installed).
+_VERSIONED = ("mujoco", "mujoco-mjx", "mujoco-warp", "warp-lang", "jax", "numpy", "h5py")
+_RAY_MISSING = 'Ray is not installed; install it with: pip install -e ".[distributed]"'
+
+
+class SweepInputError(ValueError):
+    """An input of the whole sweep that cannot run (e.g. a grid point past the head's oral cavity)."""
+
+
+# ---------------------------------------------------------------------------------------------------
+# Planning and simulating batches (shared by the local runner, the Ray actors and mjxbite.run)
+# ---------------------------------------------------------------------------------------------------
+
+
+def _point_text(row: np.ndarray) -> str:
+    return ", ".join(f"{name}={v:g}" for name, v in zip(PARAMETER_NAMES, row, strict=True))
+
+
+def _max_depth(scene: Any) -> float | None:
+    depth = scene.head_info.get("cavity_depth_mm") if scene.head_info else None
+    return None if depth is None else float(depth)
+
+
+def validate_grid(points: np.ndarray, max_insertion_depth_mm: float | None) -> np.ndarray:
+    """Check every point against the planner's rules; the error names the first bad grid point."""
+    from mjxbite.trajectory import validate_parameters
+
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[0] == 0:
+        raise SweepInputError("grid is empty")
+    try:
+        return validate_parameters(points, max_insertion_depth_mm)
+    except ValueError:
+        pass
+    for i, row in enumerate(points):
+        try:
+            validate_parameters(row[None], max_insertion_depth_mm)
+        except ValueError as exc:
+            raise SweepInputError(f"grid point {i} ({_point_text(row)}): {exc}") from None
+    raise AssertionError("unreachable")  # pragma: no cover
+
+
+def sweep_nstep(cfg: SweepConfig, points: np.ndarray, max_insertion_depth_mm: float | None) -> int:
+    """The sweep's common step count: the longest planned trajectory, planned ``PLAN_CHUNK`` at a time."""
+    from mjxbite.trajectory import plan_batch
+
+    timing = cfg.timing.to_timing()
+    nstep = 0
+    for a in range(0, len(points), PLAN_CHUNK):
+        plan = plan_batch(
+            points[a : a + PLAN_CHUNK], timing, cfg.scene.timestep_s, max_insertion_depth_mm, np.float32
+        )
+        nstep = max(nstep, plan.nstep)
+        del plan
+    return nstep
+
+
+@dataclass
+class BatchOutcome:
+    """One simulated batch, ready for ``SweepStore.write_batch`` (traces ``(b, nstep, ...)``)."""
+
+    indices: np.ndarray
+    traces: dict[str, np.ndarray]
+    metrics: dict[str, np.ndarray]
+    status: np.ndarray
+    failed_step: np.ndarray
+    messages: list[str]
+    device: str = ""
+    run_s: float = 0.0
+
+    def write_to(self, store: Any) -> None:
+        store.write_batch(
+            self.indices, self.traces, self.metrics, self.status, self.failed_step, self.messages
+        )
+
+
+def simulate_points(
+    cfg: SweepConfig,
+    scene: Any,
+    engine: Any,
+    points: np.ndarray,
+    *,
+    indices: np.ndarray | None = None,
+    nstep: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> BatchOutcome:
+    """Plan ``points`` (padded to ``nstep``), run them on ``engine`` and reduce them to metrics."""
+    from mjxbite.metrics import trajectory_metrics
+    from mjxbite.trajectory import plan_batch
+
+    timing = cfg.timing.to_timing()
+    points = np.asarray(points, dtype=np.float64)
+    plan = plan_batch(points, timing, cfg.scene.timestep_s, _max_depth(scene), pad_to=nstep)
+    result = engine.run(scene, plan, progress)
+    metrics = trajectory_metrics(
+        result.traces,
+        plan.dt,
+        plan.bite_check_step,
+        math.radians(timing.bite_jaw_tolerance_deg),
+        scene.layout.contact_slots,
+    )
+    return BatchOutcome(
+        indices=np.arange(len(points), dtype=np.int64) if indices is None else np.asarray(indices, np.int64),
+        traces=result.traces,
+        metrics=metrics,
+        status=np.asarray(result.status, dtype=np.int64),
+        failed_step=np.asarray(result.failed_step, dtype=np.int64),
+        messages=[str(m) for m in result.messages],
+        device=result.device,
+        run_s=result.run_s,
+    )
+
+
+def _engine_kwargs(name: str, workers: int) -> dict[str, Any]:
+    return {"workers": workers} if name == "cpu" else {}
+
+
+# ---------------------------------------------------------------------------------------------------
+# Provenance
+# ---------------------------------------------------------------------------------------------------
+
+
+def _now() -> str:
+    return _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds")
+
+
+def _git(args: list[str], cwd: Path) -> str | None:
+    try:
+        out = subprocess.run(
+            ["git", *args], cwd=cwd, capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out or None
+
+
+def git_commit() -> tuple[str, int]:
+    """(commit of the mjxbite checkout, 1 if it has uncommitted changes); ("unknown", 0) outside git."""
+    here = Path(__file__).resolve().parent
+    top = _git(["rev-parse", "--show-toplevel"], here)
+    if top is None or not (Path(top) / "mjxbite").is_dir():
+        return "unknown", 0
+    commit = _git(["rev-parse", "HEAD"], here) or "unknown"
+    dirty = _git(["status", "--porcelain", "--untracked-files=no"], here)
+    return commit, int(bool(dirty))
+
+
+def _versions() -> dict[str, str]:
+    out = {}
+    for pkg in _VERSIONED:
+        with contextlib.suppress(importlib.metadata.PackageNotFoundError):
+            out[pkg.replace("-", "_") + "_version"] = importlib.metadata.version(pkg)
+    return out
+
+
+def _device(engine: Any) -> str:
+    if getattr(engine, "name", "") == "cpu":
+        cpu = platform.processor() or platform.machine()
+        return f"cpu ({getattr(engine, 'workers', '?')} threads, {cpu}, {os.cpu_count()} cores)"
+    return str(getattr(engine, "device", None) or getattr(engine, "name", "unknown"))
+
+
+def provenance(
+    cfg: SweepConfig, scene: Any, engine: Any, reason: str, nstep: int, **extra: str | int | float
+) -> dict[str, str | int | float]:
+    """Root attributes of a new results file (the store adds config_text/sha256, dt, nstep, times)."""
+    commit, dirty = git_commit()
+    xml = scene.xml or ""
+    prov: dict[str, str | int | float] = {
+        "mjxbite_version": __version__,
+        "git_commit": commit,
+        "git_dirty": dirty,
+        **_versions(),
+        "python_version": platform.python_version(),
+        "hostname": platform.node(),
+        "config_name": cfg.name,
+        "description": cfg.description,
+        "scene_tier": scene.tier,
+        "scene_xml": xml,
+        "scene_xml_sha256": hashlib.sha256(xml.encode()).hexdigest(),
+        "engine": engine.name,
+        "engine_reason": reason,
+        "device": _device(engine),
+        "timestep_s": float(cfg.scene.timestep_s),
+        "nstep": int(nstep),
+        "start_time": _now(),
+    }
+    prov.update(extra)
+    return prov
+
+
+# ---------------------------------------------------------------------------------------------------
+# The runner
+# ---------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class SweepSummary:
+    """What :func:`run_sweep` did. ``best_by_*``: parameters + total/peak + index of the best ok row."""
+
+    out: Path
+    report_dir: Path | None
+    n_total: int
+    n_run: int  # trajectories simulated by this call
+    n_already_done: int  # done before this call (resume)
+    nstep: int
+    engine: str
+    engine_reason: str
+    wall_s: float
+    sim_s: float  # time spent in engine batches (world-steps / sim_s = world-steps/s)
+    world_steps: int
+    counts_by_status: dict[str, int] = field(default_factory=dict)
+    best_by_total: dict[str, Any] | None = None
+    best_by_peak: dict[str, Any] | None = None
+
+    @property
+    def steps_per_s(self) -> float:
+        return self.world_steps / self.sim_s if self.sim_s > 0 else 0.0
+
+    @property
+    def n_unstable(self) -> int:
+        return sum(v for k, v in self.counts_by_status.items() if k not in ("ok", "pending"))
+
+
+def default_out(cfg: SweepConfig) -> Path:
+    """``results/<config name>.h5``."""
+    return Path("results") / f"{cfg.name}.h5"
+
+
+def _report_path(out: Path, report_dir: str | os.PathLike[str] | None) -> Path | None:
+    if report_dir is None:
+        return None
+    if isinstance(report_dir, str) and report_dir == AUTO:
+        return out.with_name(out.stem + "_report")
+    return Path(report_dir)
+
+
+class _Progress:
+    """tqdm bar in world-steps (rate = world-steps/s, ETA) with the trajectory count as postfix."""
+
+    def __init__(self, total_steps: int, n_traj: int, done0: int, n_all: int, name: str, enabled: bool):
+        from tqdm import tqdm
+
+        self._lock = threading.Lock()
+        self._done, self._all = done0, n_all
+        self.bar = tqdm(
+            total=total_steps,
+            unit="step",
+            unit_scale=True,
+            desc=name,
+            file=sys.stderr,
+            disable=not enabled,
+            dynamic_ncols=True,
+            smoothing=0.1,
+        )
+        self._post()
+
+    def _post(self) -> None:
+        self.bar.set_postfix_str(f"trajectories {self._done}/{self._all}", refresh=False)
+
+    def steps(self, k: int) -> None:
+        with self._lock:
+            self.bar.update(k)
+
+    def trajectories(self, k: int) -> None:
+        with self._lock:
+            self._done += k
+            self._post()
+            self.bar.refresh()
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def _batches(pending: np.ndarray, batch_size: int, min_batches: int = 1) -> list[np.ndarray]:
+    if len(pending) == 0:
+        return []
+    size = batch_size if batch_size > 0 else math.ceil(len(pending) / max(1, min_batches))
+    return [pending[a : a + size] for a in range(0, len(pending), size)]
+
+
+def _best(frame: Any, metric: str) -> dict[str, Any] | None:
+    ok = frame[(frame["status"] == "ok") & frame["done"]]
+    ok = ok[np.isfinite(ok[metric])]
+    if ok.empty:
+        return None
+    idx = ok[metric].idxmin()
+    row = ok.loc[idx]
+    best = {name: float(row[name]) for name in PARAMETER_NAMES}
+    best.update({m: float(row[m]) for m in ("total_force_n", "peak_force_n", "impulse_n_s")})
+    best["index"] = int(idx)
+    return best
+
+
+def _best_text(best: dict[str, Any] | None) -> str:
+    if best is None:
+        return "none (no trajectory with status ok)"
+    return (
+        f"alpha {best['entry_angle_deg']:g} deg, d {best['insertion_depth_mm']:g} mm, "
+        f"beta {best['exit_angle_deg']:g} deg, e {best['exit_depth_mm']:g} mm "
+        f"(total {best['total_force_n']:.4g} N, peak {best['peak_force_n']:.4g} N, "
+        f"impulse {best['impulse_n_s']:.4g} N s; trajectory {best['index']})"
+    )
+
+
+def run_sweep(
+    cfg: SweepConfig,
+    out: str | os.PathLike[str] | None = None,
+    *,
+    engine: str | None = None,
+    strict_engine: bool = False,
+    batch_size: int | None = None,
+    workers: int | None = None,
+    resume: bool = False,
+    force: bool = False,
+    ray_address: str | None = None,
+    progress: bool = True,
+    report_dir: str | os.PathLike[str] | None = AUTO,
+    verbose: bool = True,
+    durable: bool = True,
+) -> SweepSummary:
+    """Run (or resume) the sweep ``cfg`` into the HDF5 file ``out`` (default ``results/<name>.h5``).
+
+    ``engine``, ``batch_size`` and ``workers`` default to ``cfg.run``. ``resume`` reopens ``out`` (the
+    config must match) and runs only its pending trajectories (a missing file starts a new sweep);
+    ``force`` overwrites an existing file; neither: an existing file is refused. ``ray_address``
+    (``"local"`` or a cluster address) dispatches batches to Ray actors. ``report_dir``: ``AUTO`` =
+    ``<out stem>_report/``, None = no report. Input errors (ConfigError, StoreError, SceneError,
+    EngineError, ValueError) are raised before the file is touched; see the module docstring for the rest.
+    """
+    from mjxbite import store as store_mod
+    from mjxbite.engines.select import select_engine
+    from mjxbite.scene import scene_from_config
+
+    echo: Callable[[str], None] = print if verbose else (lambda _s: None)
+    t_start = time.perf_counter()
+    if cfg.variants:
+        raise SweepInputError(
+            f"config {cfg.name!r} has {len(cfg.variants)} variants: run each of "
+            "mjxbite.config.expand_variants(cfg) (the command line does)"
+        )
+    if resume and force:
+        raise SweepInputError("choose one of resume and force")
+    out = Path(out) if out is not None else default_out(cfg)
+    if out is not None and out == default_out(cfg):
+        out.parent.mkdir(parents=True, exist_ok=True)
+    requested = engine or cfg.run.engine
+    batch_size = cfg.run.batch_size if batch_size is None else int(batch_size)
+    workers = cfg.run.workers if workers is None else int(workers)
+    if batch_size < 0 or workers < 0:
+        raise SweepInputError("batch size and workers must be >= 0")
+    config_text = config_to_toml(cfg)
+    if resume and not out.exists():
+        echo(f"note: {out} does not exist yet; starting a new sweep")
+        resume = False
+    if not resume and not force and out.exists():  # the store's refusal, before any work
+        raise store_mod.StoreError(
+            f"{out} already exists; pass --resume to continue it, --force to overwrite it or choose another --out"
+        )
+
+    with contextlib.ExitStack() as stack:
+        writer = None
+        if resume:  # config match and a readable file are checked first; the file is left as is
+            writer = stack.enter_context(
+                store_mod.SweepStore.open_resume(out, config_text=config_text, durable=durable)
+            )
+            attrs = store_mod.load_attrs(out)
+            pending = writer.pending()
+            n_total = writer.n
+            if len(pending) == 0:
+                echo(f"{out}: all {n_total} trajectories are done; nothing to run")
+                stored_engine = str(attrs.get("engine", "?"))
+                writer_nstep = writer.nstep
+                if not int(attrs.get("finalized", 0)):
+                    writer.finalize()
+                stack.close()
+                return _finish(
+                    out, report_dir, n_total, 0, n_total, writer_nstep, stored_engine,
+                    str(attrs.get("engine_reason", "")), t_start, 0.0, 0, echo,
+                )  # fmt: skip
+
+        points = cfg.points()
+        scene = scene_from_config(cfg)
+        max_depth = _max_depth(scene)
+        points = validate_grid(points, max_depth)
+        nstep = sweep_nstep(cfg, points, max_depth)
+        use_ray = ray_address is not None
+        if use_ray:
+            ray = _import_ray()
+        eng, reason = select_engine(requested, scene, workers=1 if use_ray else workers, strict=strict_engine)
+        echo(reason)
+
+        if writer is None:
+            prov = provenance(
+                cfg,
+                scene,
+                eng,
+                reason,
+                nstep,
+                engine_requested=requested,
+                batch_size=batch_size,
+                workers=workers,
+                ray_address=ray_address or "",
+            )
+            writer = stack.enter_context(
+                store_mod.SweepStore.create(
+                    out,
+                    params=points,
+                    nstep=nstep,
+                    dt=cfg.scene.timestep_s,
+                    config_text=config_text,
+                    provenance=prov,
+                    force=force,
+                    durable=durable,
+                )
+            )
+        else:
+            if writer.nstep != nstep or writer.n != len(points):
+                raise store_mod.StoreError(
+                    f"{out} holds {writer.n} trajectories x {writer.nstep} steps, but this config plans "
+                    f"{len(points)} x {nstep}; pass --force to overwrite it or choose another --out"
+                )
+            stored = str(attrs.get("engine", eng.name))
+            if stored != eng.name:
+                raise store_mod.StoreError(
+                    f"{out} was written with engine {stored}, not {eng.name}; resume it with --engine {stored} "
+                    "(mixing engines in one file is refused)"
+                )
+        pending = writer.pending()
+        n_total = writer.n
+        n_done0 = n_total - len(pending)
+        if n_done0:
+            echo(f"resuming {out}: {n_done0}/{n_total} done, {len(pending)} to run")
+        bar = _Progress(len(pending) * nstep, len(pending), n_done0, n_total, cfg.name, progress)
+        sim_s = 0.0
+        t_sim = time.perf_counter()
+        try:
+            if use_ray:
+                _run_ray(ray, ray_address, cfg, config_text, eng.name, points, pending, nstep, batch_size,
+                         workers, writer, bar)  # fmt: skip
+            else:
+                for idx in _batches(pending, batch_size):
+                    outcome = simulate_points(cfg, scene, eng, points[idx], indices=idx, nstep=nstep,
+                                              progress=bar.steps)  # fmt: skip
+                    outcome.write_to(writer)
+                    bar.trajectories(len(idx))
+        finally:
+            sim_s = time.perf_counter() - t_sim
+            bar.close()
+        writer.finalize({"wall_time_s": round(time.perf_counter() - t_start, 3)})
+    return _finish(
+        out, report_dir, n_total, len(pending), n_done0, nstep, eng.name, reason, t_start, sim_s,
+        len(pending) * nstep, echo,
+    )  # fmt: skip
+
+
+def _finish(
+    out: Path,
+    report_dir: str | os.PathLike[str] | None,
+    n_total: int,
+    n_run: int,
+    n_done0: int,
+    nstep: int,
+    engine: str,
+    reason: str,
+    t_start: float,
+    sim_s: float,
+    world_steps: int,
+    echo: Callable[[str], None],
+) -> SweepSummary:
+    from mjxbite import store as store_mod
+
+    frame = store_mod.load(out)
+    counts = {k: int(v) for k, v in frame["status"].value_counts().items()}
+    summary = SweepSummary(
+        out=out,
+        report_dir=None,
+        n_total=n_total,
+        n_run=n_run,
+        n_already_done=n_done0,
+        nstep=nstep,
+        engine=engine,
+        engine_reason=reason,
+        wall_s=0.0,
+        sim_s=sim_s,
+        world_steps=world_steps,
+        counts_by_status=counts,
+        best_by_total=_best(frame, "total_force_n"),
+        best_by_peak=_best(frame, "peak_force_n"),
+    )
+    rdir = _report_path(out, report_dir)
+    if rdir is not None:
+        from mjxbite.report import write_report_from_file
+
+        try:
+            write_report_from_file(out, rdir)
+            summary.report_dir = rdir
+        except Exception as exc:  # the results are safe in the file; say why the report is missing
+            echo(f"warning: the report could not be written ({type(exc).__name__}: {exc})")
+    summary.wall_s = time.perf_counter() - t_start
+    if n_run:
+        echo(
+            f"ran {n_run} trajectories x {nstep} steps on engine {engine} in {sim_s:.1f} s "
+            f"({summary.steps_per_s:,.0f} world-steps/s)"
+        )
+    echo(f"best by total: {_best_text(summary.best_by_total)}")
+    echo(f"best by peak:  {_best_text(summary.best_by_peak)}")
+    unstable = {k: v for k, v in counts.items() if k not in ("ok", "pending")}
+    echo(
+        "unstable: "
+        + (", ".join(f"{v} {k}" for k, v in sorted(unstable.items())) if unstable else "none")
+        + (f" ({counts['pending']} pending)" if counts.get("pending") else "")
+    )
+    echo(f"results: {out} ({n_total - counts.get('pending', 0)}/{n_total} done)")
+    if summary.report_dir is not None:
+        echo(f"report: {summary.report_dir / 'index.html'}")
+    return summary
+
+
+# ---------------------------------------------------------------------------------------------------
+# Ray
+# ---------------------------------------------------------------------------------------------------
+
+
+def _import_ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise SweepInputError(_RAY_MISSING) from None
+    return ray
+
+
+class SweepWorker:
+    """Body of a Ray actor: compiles the scene once from the config text, then simulates batches."""
+
+    def __init__(self, config_text: str, engine_name: str, workers: int = 1) -> None:
+        from mjxbite.config import parse_config
+        from mjxbite.engines.select import make_engine
+        from mjxbite.scene import scene_from_config
+
+        self.cfg = parse_config(config_text, source="<ray>")
+        self.scene = scene_from_config(self.cfg)
+        self.engine = make_engine(engine_name, **_engine_kwargs(engine_name, workers))
+
+    def run(self, indices: np.ndarray, points: np.ndarray, nstep: int) -> BatchOutcome:
+        return simulate_points(self.cfg, self.scene, self.engine, points, indices=indices, nstep=nstep)
+
+    def ready(self) -> bool:
+        return True
+
+
+def _run_ray(
+    ray: Any,
+    address: str,
+    cfg: SweepConfig,
+    config_text: str,
+    engine_name: str,
+    points: np.ndarray,
+    pending: np.ndarray,
+    nstep: int,
+    batch_size: int,
+    workers: int,
+    writer: Any,
+    bar: _Progress,
+) -> None:
+    if not ray.is_initialized():
+        ray.init(address=None if address == "local" else address, log_to_driver=False)
+    resources = ray.cluster_resources()
+    gpu = engine_name in ("mjx", "warp")
+    if gpu:
+        n_actors = int(resources.get("GPU", 0))
+        if n_actors < 1:
+            raise SweepInputError(f"engine {engine_name} needs GPUs, but the Ray cluster has none")
+        options = {"num_gpus": 1, "num_cpus": 1}
+    else:
+        n_actors = workers or int(resources.get("CPU", 1))
+        options = {"num_cpus": 1}
+    batches = _batches(pending, batch_size, min_batches=max(1, min(n_actors, len(pending))))
+    n_actors = max(1, min(n_actors, len(batches)))
+    actor_cls = ray.remote(SweepWorker)
+    actors = [actor_cls.options(**options).remote(config_text, engine_name, 1) for _ in range(n_actors)]
+    todo: Iterator[np.ndarray] = iter(batches)
+    running: dict[Any, Any] = {}
+
+    def submit(actor: Any) -> None:
+        idx = next(todo, None)
+        if idx is not None:
+            running[actor.run.remote(idx, points[idx], nstep)] = actor
+
+    try:
+        for actor in actors:
+            submit(actor)
+        while running:
+            done, _ = ray.wait(list(running), num_returns=1)
+            actor = running.pop(done[0])
+            outcome: BatchOutcome = ray.get(done[0])
+            outcome.write_to(writer)  # the driver alone writes, in arrival order
+            bar.steps(len(outcome.indices) * nstep)
+            bar.trajectories(len(outcome.indices))
+            submit(actor)
+    finally:
+        for actor in actors:
+            with contextlib.suppress(Exception):
+                ray.kill(actor)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Command line
+# ---------------------------------------------------------------------------------------------------
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="python -m mjxbite.sweep",
+        description="Run a bite-transfer sweep into an HDF5 results file (docs/sweeps.md).",
+    )
+    p.add_argument("config", nargs="?", type=Path, help="sweep config (TOML); default: the default sweep")
+    p.add_argument("--out", type=Path, help="results file (default: results/<config name>.h5)")
+    p.add_argument(
+        "--engine", choices=("auto", "cpu", "mjx", "warp"), help="default: the config's run.engine"
+    )
+    p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
+    p.add_argument("--batch", type=int, metavar="N", help="trajectories per batch (0 = all; default: config)")
+    p.add_argument("--workers", type=int, metavar="N", help="CPU threads, or Ray CPU actors (0 = all cores)")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--resume", action="store_true", help="continue the pending trajectories of --out")
+    mode.add_argument("--force", action="store_true", help="overwrite an existing --out")
+    p.add_argument("--ray", metavar="ADDRESS", help="run the batches on Ray actors ('local' or an address)")
+    rep = p.add_mutually_exclusive_group()
+    rep.add_argument("--report", type=Path, metavar="DIR", help="report folder (default: <out stem>_report/)")
+    rep.add_argument("--no-report", action="store_true", help="do not write the report")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def _user_errors() -> tuple[type[BaseException], ...]:
+    from mjxbite.config import ConfigError
+    from mjxbite.engines.base import EngineError
+    from mjxbite.scene import SceneError
+    from mjxbite.store import StoreError
+
+    return (ConfigError, StoreError, SceneError, EngineError, ValueError)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        cfg = load_config(args.config) if args.config is not None else default_config()
+        configs = expand_variants(cfg)
+        for sub in configs:
+            out = args.out
+            if out is not None and sub is not configs[0]:
+                out = out.with_name(f"{out.stem}-{sub.name.removeprefix(cfg.name + '-')}{out.suffix}")
+            report: Any = None if args.no_report else (args.report or AUTO)
+            if report is not AUTO and report is not None and len(configs) > 1:
+                report = Path(report) / sub.name
+            run_sweep(
+                dataclasses.replace(sub, variants=()),
+                out,
+                engine=args.engine,
+                strict_engine=args.strict_engine,
+                batch_size=args.batch,
+                workers=args.workers,
+                resume=args.resume,
+                force=args.force,
+                ray_address=args.ray,
+                progress=not args.no_progress,
+                report_dir=report,
+            )
+    except _user_errors() as exc:
+        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted: the completed batches are stored; continue with --resume", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
