@@ -256,6 +256,11 @@ def _mocap_spoon(spec: mujoco.MjSpec, options: SceneOptions) -> None:
     )
     weld.objtype = mujoco.mjtObj.mjOBJ_BODY
     weld.solref = list(SPOON_WELD_SOLREF)
+    # add_equality() starts data at the joint-coupling default (polycoef 0 1 0 0 0), which a weld reads as
+    # anchor (0, 1, 0): a weld point 1 m to the side of the spoon, which made the weld ~50x too soft
+    # (12 mm lag at 0.1 m/s). Use what the MJCF parser gives a bare <weld>: anchor at the spoon frame,
+    # relpose from the reference configuration (spoon and target coincide there), torquescale 1.
+    weld.data = [0.0] * 10 + [1.0] + [0.0] * (mujoco.mjNEQDATA - 11)
 
 
 def readout_layout(model: mujoco.MjModel) -> ReadoutLayout:
