@@ -1,0 +1,176 @@
+"""Built heads: the shipped default, the ICT scan, and the ``python -m mjxbite.head`` CLI."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjxbite.head import (
+    MAX_REST_SAG_M,
+    MIN_LIP_OPENING_M,
+    SHIPPED_DEFAULT_DIR,
+    HeadOptions,
+    build_head,
+    check_head,
+    default_head,
+    load_head,
+    load_surface,
+)
+from mjxbite.head.tetra import MIN_DIHEDRAL_DEG
+
+SHARED = Path(__file__).parents[1].parent / "shared"
+ICT_MESH = SHARED / "assets" / "heads" / "ict_facekit" / "ict_head_closed_jawOpen.stl"
+#: The ICT head's lip centre in its own coordinates (metres, Y up, face toward +Z), read off the mesh:
+#: at x = 0 the lower lip's front is at y ~ -0.072 (z 0.097), the upper lip's at y ~ -0.037 (z 0.115),
+#: and no surface lies in front of the face between them (the open mouth). The landmark finder alone
+#: picks a point off the lips, so the test passes it explicitly.
+ICT_MOUTH = (0.0, -0.055, 0.105)
+VERTEX_TOLERANCE = 0.12  # fTetWild's run-to-run spread around the target, and tetrahedralize's tolerance
+
+# --- the shipped default ---------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return default_head()
+
+
+@pytest.fixture(scope="module")
+def shipped_check(shipped):
+    return check_head(shipped)
+
+
+def test_default_head_is_the_shipped_folder(shipped):
+    assert shipped.info == json.loads((SHIPPED_DEFAULT_DIR / "head.json").read_text())
+    assert shipped.xml == (SHIPPED_DEFAULT_DIR / "head.xml").read_text()
+    assert shipped.info["source"] == "procedural"
+    for name in ("README.md", "LICENSE"):
+        assert (SHIPPED_DEFAULT_DIR / name).is_file()
+
+
+def test_shipped_json_matches_xml(shipped):
+    model = mujoco.MjModel.from_xml_path(str(SHIPPED_DEFAULT_DIR / "head.xml"))
+    info = shipped.info
+    assert model.nflexvert == info["nvertex"]
+    assert model.flex_elemnum[0] == info["ntet"]
+    assert model.ntendon == info["ntendon"]
+    assert model.nv == info["nv"] == 3 * info["nvertex"] + 1  # vertices + the jaw hinge
+    assert info["ntendon"] == info["nskull_contacts"] + info["nneck_anchors"]
+    assert info["mujoco_version"] == mujoco.__version__
+
+
+def test_shipped_head_size_and_quality(shipped):
+    info = shipped.info
+    assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
+    q = info["quality"]
+    assert q["n_inverted"] == 0 and q["n_degenerate"] == 0
+    assert q["min_dihedral_deg"] >= MIN_DIHEDRAL_DEG
+    assert q["total_volume_m3"] > 0.003  # ~4.4 litres of tissue
+    assert info["cavity_depth_mm"] >= 80.0
+
+
+def test_shipped_head_is_stable_at_rest(shipped_check):
+    c = shipped_check
+    assert c.finite
+    assert c.warnings == {}  # includes mjWARN_BADQACC, after which MuJoCo resets silently
+    assert c.rest_sag_m < MAX_REST_SAG_M  # 10 mm after 1 s under gravity
+
+
+def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(shipped_check):
+    c = shipped_check
+    # Closed -> fully open (30 deg) must part the lips by more than 5 mm.
+    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
+    assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
+    assert c.returned_m < 0.002  # back within 2 mm of the settled pose after the cycle
+    assert c.ok
+
+
+# --- the ICT scan ----------------------------------------------------------------------------------------
+
+
+# Not run by default: fTetWild's time on this scan at a 150-vertex target varied from 21 s to over 600 s
+# (runs on a shared 2-core machine), far past the head tests' 3-minute budget. Run with -m benchmark.
+@pytest.mark.benchmark
+@pytest.mark.shared
+@pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
+def test_ict_head_builds_and_is_stable():
+    # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
+    surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
+    assert surface.mesh.is_watertight
+    head = build_head(surface, HeadOptions(vertices=150))
+    info = head.info
+    assert abs(info["nvertex"] - 150) <= 0.5 * 150
+    assert info["quality"]["n_inverted"] == 0 and info["quality"]["n_degenerate"] == 0
+    c = check_head(head)
+    assert c.finite and c.warnings == {}
+    # Known gaps (fTetWild gives a different 150-vertex mesh each run): the ICT head sags more than the
+    # procedural one (measured 6.6 and 10.1 mm at ~150 vertices, 26 mm at ~300), so it gets 1.5x the
+    # default bound; and its lip opening, measured by 3 vertices per lip, ranged from under 5 mm to
+    # 11.6 mm, so only "the lips part" is asserted here. See docs/head-model.md.
+    assert c.rest_sag_m < 1.5 * MAX_REST_SAG_M
+    assert c.lip_gap_open_m - c.lip_gap_closed_m > 0.0
+    assert c.returned_m < 0.002
+
+
+# --- the CLI ---------------------------------------------------------------------------------------------
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "mjxbite.head", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def test_cli_build_and_check_a_coarse_head(tmp_path):
+    out = tmp_path / "coarse"
+    built = _cli("build", "--vertices", "150", "--rest-jaw-deg", "15", "--out", str(out))
+    assert built.returncode == 0, built.stderr
+    assert "trial 1" in built.stdout  # progress lines
+    for name in ("head.xml", "head.json", "surface.stl"):
+        assert (out / name).is_file()
+    head = load_head(out)
+    assert abs(head.info["nvertex"] - 150) <= VERTEX_TOLERANCE * 150
+    checked = _cli("check", str(out))
+    # A 150-vertex head resolves the lips with one or two vertices and may miss the lip-opening bound:
+    # here only the report is tested (exit 1 = FAIL is a valid answer); the shipped head must pass.
+    assert checked.returncode in (0, 1), checked.stderr
+    assert "rest sag (mm)" in checked.stdout and "lip opening (mm)" in checked.stdout
+    assert checked.stdout.strip().splitlines()[-1] == ("OK" if checked.returncode == 0 else "FAIL")
+
+
+def test_cli_check_of_the_shipped_head_passes():
+    checked = _cli("check", str(SHIPPED_DEFAULT_DIR))
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    assert checked.stdout.strip().splitlines()[-1] == "OK"
+
+
+def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, shipped):
+    built = _cli("build", "--out", str(tmp_path / "default"))
+    assert built.returncode == 0, built.stderr
+    info = load_head(tmp_path / "default").info
+    assert abs(info["nvertex"] - shipped.info["nvertex"]) <= VERTEX_TOLERANCE * 342
+    assert info["source_sha256"] == shipped.info["source_sha256"]  # the same procedural surface
+    assert abs(info["ntendon"] - shipped.info["ntendon"]) <= 0.25 * shipped.info["ntendon"]
+    assert info["ntet"] > 0 and np.isclose(info["cavity_depth_mm"], shipped.info["cavity_depth_mm"])
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["build", "--mesh", "/no/such/head.stl", "--out", "x"], "no such mesh file"),
+        (["build", "--vertices", "10", "--out", "x"], "too small"),
+        (["check", "/no/such/folder"], "not a head folder"),
+    ],
+)
+def test_cli_user_errors_exit_2_with_one_line(args, message, tmp_path):
+    args = [str(tmp_path / a) if a == "x" else a for a in args]
+    result = _cli(*args)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], result.stderr

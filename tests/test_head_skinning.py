@@ -1,0 +1,141 @@
+"""Skinning (paper eq. 1): the injective nearest-vertex map, contact detection, tendons at rest."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjxbite.head import (
+    FLEX_NAME,
+    HeadOptions,
+    SkinningError,
+    TetMesh,
+    default_head,
+    detect_skull_contacts,
+    fit_skull,
+    injective_nearest,
+    procedural_head,
+    tetrahedralize,
+)
+from mjxbite.head.build import HEAD_BITS, _flexcomp_xml
+from mjxbite.head.skull import add_skull
+
+# --- the map on small point sets ------------------------------------------------------------------------
+
+
+def test_each_contact_gets_its_nearest_vertex_when_free():
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], float)
+    contacts = np.array([[2.1, 0, 0], [0.2, 0, 0]])
+    assert injective_nearest(contacts, vertices).tolist() == [2, 0]
+
+
+def test_map_is_injective_nearest_among_the_unused():
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]], float)
+    contacts = np.array([[0.1, 0, 0], [0.0, 0, 0], [0.05, 0, 0]])
+    ids = injective_nearest(contacts, vertices)
+    assert ids.tolist() == [0, 1, 2]  # the 2nd and 3rd contacts fall back to the nearest unused vertex
+    assert len(set(ids.tolist())) == len(ids)
+
+
+def test_map_follows_contact_order_deterministically():
+    rng = np.random.default_rng(0)
+    vertices = rng.normal(size=(50, 3))
+    contacts = rng.normal(size=(30, 3))
+    a = injective_nearest(contacts, vertices)
+    assert np.array_equal(a, injective_nearest(contacts, vertices))
+    assert len(np.unique(a)) == 30
+    # Greedy in order: the first contact always gets its unconstrained nearest vertex.
+    assert a[0] == np.argmin(np.linalg.norm(vertices - contacts[0], axis=1))
+
+
+def test_ties_go_to_the_lowest_index():
+    vertices = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], float)
+    ids = injective_nearest(np.zeros((3, 3)), vertices)  # every vertex is at distance 1
+    assert ids.tolist() == [0, 1, 2]
+
+
+def test_more_contacts_than_vertices_fails_clearly():
+    with pytest.raises(SkinningError, match="3 skull contacts but only 2 flex vertices"):
+        injective_nearest(np.zeros((3, 3)), np.eye(3)[:2])
+
+
+def test_no_contacts_is_an_empty_map():
+    assert injective_nearest(np.zeros((0, 3)), np.eye(3)).shape == (0,)
+
+
+# --- contact detection on a coarse head -----------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def coarse():
+    surface = procedural_head()
+    return surface, tetrahedralize(surface.mesh, 150)
+
+
+def _unskinned(surface, tets: TetMesh) -> mujoco.MjModel:
+    spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, HeadOptions().material))
+    add_skull(spec, fit_skull(surface.mesh.extents), surface.rest_jaw_deg, collision_bits=HEAD_BITS)
+    return spec.compile()
+
+
+def _raw_contacts(model: mujoco.MjModel) -> np.ndarray:
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    return np.array([data.contact[i].pos for i in range(data.ncon)])
+
+
+def test_detect_skull_contacts_does_not_depend_on_contact_order(coarse):
+    surface, tets = coarse
+    model = _unskinned(surface, tets)
+    bodies = {model.body("skull").id, model.body("mandible").id}
+    pos, body = detect_skull_contacts(model, bodies)
+    assert len(pos) > 20 and set(body.tolist()) == bodies
+
+    # The same mesh with its elements and vertices listed in another order: MuJoCo reports the contacts
+    # in another order, detect_skull_contacts must not.
+    rng = np.random.default_rng(1)
+    perm = rng.permutation(tets.nvert)
+    inverse = np.argsort(perm)
+    shuffled = TetMesh(tets.vertices[perm], inverse[tets.tets][rng.permutation(len(tets.tets))])
+    model2 = _unskinned(surface, shuffled)
+    raw1, raw2 = _raw_contacts(model), _raw_contacts(model2)
+    assert not np.array_equal(raw1, raw2)  # the pipeline's order did change
+    pos2, body2 = detect_skull_contacts(model2, bodies)
+    np.testing.assert_allclose(pos2, pos, atol=1e-8)
+    assert np.array_equal(body2, body)
+    # And so the map picks the same physical vertices.
+    ids, ids2 = injective_nearest(pos, tets.vertices), injective_nearest(pos2, shuffled.vertices)
+    assert np.array_equal(perm[ids2], ids)
+
+
+# --- the skinned, shipped default head ------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    head = default_head()
+    model = head.spec().compile()
+    data = mujoco.MjData(model)
+    data.ctrl[model.actuator("jaw").id] = np.radians(head.info["rest_jaw_deg"])
+    mujoco.mj_forward(model, data)
+    return head, model, data
+
+
+def test_every_tendon_has_zero_length_at_rest(shipped):
+    head, model, data = shipped
+    assert model.ntendon == head.info["ntendon"] > 100
+    # Zero up to the ~7 significant digits head.xml stores positions with (about 1 um here).
+    assert np.max(np.abs(data.ten_length)) < 1e-5
+    assert np.max(model.tendon_stiffness * data.ten_length) < 0.01  # N: no tendon force at rest
+
+
+def test_no_skull_flex_contact_after_skinning(shipped):
+    _, model, data = shipped
+    flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, FLEX_NAME)
+    skull = {model.body("skull").id, model.body("mandible").id}
+    for i in range(data.ncon):
+        c = data.contact[i]
+        if flex in (c.flex[0], c.flex[1]):
+            geom = max(c.geom[0], c.geom[1])
+            assert geom < 0 or model.geom_bodyid[geom] not in skull
