@@ -27,6 +27,25 @@ from mjxbite.trajectory import TrajectoryBatch
 __all__ = ["WarpEngine"]
 
 
+def _buffer_overflows(kind):
+    """The overflow bits that mean a buffer was too small (contacts, constraints, sensor matches)."""
+    names = (
+        "NEFC",
+        "NJMAX_NNZ",
+        "BROADPHASE",
+        "NARROWPHASE",
+        "CCD",
+        "HFIELD",
+        "CONTACT_MATCH",
+        "NVMAX",
+        "EPA_HORIZON",
+    )
+    mask = kind.NONE
+    for name in names:
+        mask |= getattr(kind, name)
+    return mask
+
+
 class WarpEngine(Engine):
     """MuJoCo Warp over the batch; CUDA graph capture on a GPU."""
 
@@ -70,6 +89,10 @@ class WarpEngine(Engine):
                 m = mjw.put_model(model)
             except NotImplementedError as exc:
                 raise EngineError(f"MuJoCo Warp cannot run this scene: {exc}") from exc
+            # Hitting the solver's iteration cap is how CG runs at a fixed budget (C MuJoCo does it
+            # silently): only buffer overflows, which corrupt results, are reported and labelled.
+            buffers = _buffer_overflows(mjw.OverflowType)
+            m.opt.warn_overflow = int(buffers)
 
             def fresh_data():
                 return mjw.put_data(model, data0, nworld=nworld, nconmax=nconmax, njmax=njmax)
@@ -127,7 +150,7 @@ class WarpEngine(Engine):
                         one_step(d)
                 readout = ring.numpy()[: stop - start].transpose(1, 0, 2).astype(np.float64)
                 buffer.add(slice(None), start, readout)
-                overflow = d.overflow.numpy()
+                overflow = d.overflow.numpy() & int(buffers)
                 for world in np.flatnonzero(overflow):
                     buffer.fail(
                         int(world),

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# GPU runs on the lent device machine (see ../shared/docs/device.md and docs/performance.md).
+# The wheels travel in pieces (.wchunks/, .whl/, .wsmall/, all git-ignored) and are installed into
+# /tmp/site, which survives between calls while the machine stays warm.
+#
+#   bash benchmarks/device_session.sh stash            # calls 1 and 2: copy the carried pieces
+#   bash benchmarks/device_session.sh install smoke bench   # call 3: assemble, install, measure
+#   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
+#
+# Every step logs to $OUT (the device tool brings that folder back).
+set -u
+OUT=${OUT:-/tmp/out}
+mkdir -p "$OUT"
+export PYTHONPATH=/tmp/site:$PWD
+
+for step in "$@"; do
+  case "$step" in
+    stash)
+      mkdir -p /tmp/stash && cp .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
+      ls /tmp/stash | wc -l ;;
+    install)
+      mkdir -p /tmp/stash && cp .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
+      (cd /tmp/stash && cat warp.part00 warp.part01 warp.part02 > warp_lang-1.19.0-py3-none-manylinux_2_28_x86_64.whl \
+        && rm -f warp.part0* \
+        && python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site ./*.whl) 2>&1 | tail -3
+      nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUT/gpu.txt"
+      python3 -c "import mujoco, mujoco_warp, warp, jax; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'jax', jax.__version__, jax.devices())" 2>&1 | tail -2 ;;
+    smoke)
+      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 2 --steps 300 --reference 2 \
+        --cpu-batch 2 --out "$OUT/smoke.json" 2>&1 | grep -v "^Module" | tee "$OUT/smoke.log" | tail -4 ;;
+    bench)
+      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 1,64,600,2048 --steps 1500 \
+        --reference 4 --out "$OUT/bench_soft.json" 2>&1 | grep -v "^Module" | tee "$OUT/bench_soft.log" | tail -8 ;;
+    bench-rigid)
+      python3 benchmarks/bench_batch.py --tier rigid --engines mjx,warp --batch-sizes 64,1024,4096 --steps 1500 \
+        --reference 4 --out "$OUT/bench_rigid.json" 2>&1 | grep -v "^Module" | tee "$OUT/bench_rigid.log" | tail -8 ;;
+    full)
+      /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
+        --out "$OUT/full_factorial.h5" --no-report --no-progress 2>&1 | grep -v "^Module" | tee "$OUT/full.log" | tail -25 ;;
+    equiv)
+      python3 -m pytest -q -m gpu tests/ 2>&1 | tail -15 | tee "$OUT/equiv_gpu.log" ;;
+    *)
+      echo "unknown step $step" ;;
+  esac
+done
