@@ -1,0 +1,43 @@
+"""Shared fixtures and markers. Keep this file small: a fixture belongs here only if several test
+modules use it.
+
+- ``head``: the shipped 342-vertex default head (``mjxbite.head.build.default_head()``), loaded once per
+  session. Treat it as read-only (``with_material`` and ``build_scene`` copy it; nothing mutates it).
+- ``has_cuda``: whether a CUDA device is visible to Warp (``mjxbite.engines.select.cuda_available``).
+- ``@pytest.mark.gpu`` (declared in pyproject.toml): the test needs a CUDA device; it is skipped with a
+  reason when there is none, so CPU-only CI stays green and the GPU machine runs it. The CUDA probe
+  imports Warp, so it only runs when a collected test carries the marker.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import pytest
+
+
+@functools.cache
+def _cuda_available() -> bool:
+    from mjxbite.engines.select import cuda_available
+
+    return cuda_available()
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    gpu_items = [item for item in items if item.get_closest_marker("gpu")]
+    if gpu_items and not _cuda_available():
+        skip = pytest.mark.skip(reason="needs a CUDA device (none visible to Warp)")
+        for item in gpu_items:
+            item.add_marker(skip)
+
+
+@pytest.fixture(scope="session")
+def has_cuda() -> bool:
+    return _cuda_available()
+
+
+@pytest.fixture(scope="session")
+def head():
+    from mjxbite.head.build import default_head
+
+    return default_head()

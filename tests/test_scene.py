@@ -1,0 +1,189 @@
+"""mjxbite.scene: every tier builds and steps cleanly; readout addresses; spoon tracking; errors."""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjxbite.metrics import SLOT_WIDTH, step_traces
+from mjxbite.scene import (
+    CONTACT_SENSOR,
+    JAW_SENSOR,
+    KINETIC_SENSOR,
+    NET_SENSOR,
+    SPOON_SITE,
+    SPOON_WELD_SOLREF,
+    TIERS,
+    TIP_POS_SENSOR,
+    SceneError,
+    SceneOptions,
+    build_scene,
+    controls_for,
+)
+from mjxbite.trajectory import BiteParameters, TrajectoryTiming, plan_batch
+
+#: The rigid tier has no flex; implicitfast is its documented integrator (and MJX's).
+TIER_OPTIONS = {
+    "mocap": SceneOptions(tier="mocap"),
+    "arm": SceneOptions(tier="arm"),
+    "rigid": SceneOptions(tier="rigid", integrator="implicitfast"),
+}
+#: The kinematic spoon is welded with solref (tc, 1): a critically damped pull whose steady lag behind a
+#: target moving at v is 2 tc v (2 mm at 0.1 m/s), plus one step of target motion (the tip sensor is read
+#: before the step integrates). Bound: that, with 25% for the minimum-jerk profile's acceleration.
+WELD_LAG_FACTOR = 1.25
+
+
+def _build(head, tier: str, **kw):
+    with warnings.catch_warnings():
+        # MuJoCo warns that the arm tier attaches its tool with an empty prefix (the spoon keeps its name).
+        warnings.filterwarnings("ignore", message=".*empty prefix.*")
+        return build_scene(head, dataclasses.replace(TIER_OPTIONS[tier], **kw))
+
+
+@pytest.fixture(scope="module", params=sorted(TIERS))
+def tier_scene(request, head):
+    return _build(head, request.param)
+
+
+def test_every_tier_is_registered_here():
+    assert set(TIER_OPTIONS) == set(TIERS), "add the new tier to TIER_OPTIONS"
+
+
+def test_tier_holds_still_without_warnings(tier_scene):
+    """Menagerie-style: step every scene 0.5 s (spoon held at its start pose); fail on any MuJoCo warning."""
+    scene = tier_scene
+    model = scene.model
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    plan = plan_batch([BiteParameters(90, 50, 90, 0)], TrajectoryTiming(), model.opt.timestep)
+    controls = controls_for(scene, _truncate(plan, 1))
+    data.ctrl[:] = controls.ctrl[0, 0]
+    if scene.mocap_id is not None:
+        data.mocap_pos[scene.mocap_id] = controls.mocap_pos[0, 0]
+        data.mocap_quat[scene.mocap_id] = controls.mocap_quat[0, 0]
+    mujoco.mj_forward(model, data)
+    start = data.site(SPOON_SITE).xpos.copy()
+    for _ in range(round(0.5 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    fired = {mujoco.mjtWarning(i).name: w.number for i, w in enumerate(data.warning) if w.number}
+    assert not fired, f"{scene.tier}: MuJoCo warnings {fired}"
+    assert np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()
+    assert np.isfinite(data.sensordata).all()
+    assert data.ncon == 0, f"{scene.tier}: the spoon touches something at its start pose"
+    # Held means held: the tip stays within a millimetre of its start pose (arm servos, or the weld).
+    np.testing.assert_allclose(data.site(SPOON_SITE).xpos, start, atol=1e-3)
+    np.testing.assert_allclose(start, plan.spoon_pos[0, 0], atol=1e-3)
+
+
+def test_readout_layout_matches_model_sensors(tier_scene):
+    model, layout = tier_scene.model, tier_scene.layout
+    sensor = {
+        n: model.sensor(n) for n in (CONTACT_SENSOR, NET_SENSOR, JAW_SENSOR, TIP_POS_SENSOR, KINETIC_SENSOR)
+    }
+    assert layout.contact_adr == sensor[CONTACT_SENSOR].adr[0]
+    assert layout.contact_slots == tier_scene.options.contact_slots
+    assert sensor[CONTACT_SENSOR].dim[0] == layout.contact_slots * SLOT_WIDTH
+    assert layout.net_adr == sensor[NET_SENSOR].adr[0] and sensor[NET_SENSOR].dim[0] == 3
+    assert layout.jaw_adr == sensor[JAW_SENSOR].adr[0] and sensor[JAW_SENSOR].dim[0] == 1
+    assert layout.tip_pos_adr == sensor[TIP_POS_SENSOR].adr[0] and sensor[TIP_POS_SENSOR].dim[0] == 3
+    assert layout.kinetic_adr == sensor[KINETIC_SENSOR].adr[0]
+    assert layout.nsensordata == model.nsensordata
+    # The addresses read what they claim: the jaw joint's qpos and the spoon tip's position.
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, tier_scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    mujoco.mj_forward(model, data)
+    jaw_q = data.qpos[model.jnt_qposadr[model.joint("jaw").id]]
+    assert data.sensordata[layout.jaw_adr] == pytest.approx(jaw_q)
+    tip = data.sensordata[layout.tip_pos_adr : layout.tip_pos_adr + 3]
+    np.testing.assert_allclose(tip, data.site(SPOON_SITE).xpos)
+
+
+def _truncate(plan, n: int):
+    return dataclasses.replace(
+        plan,
+        nstep=n,
+        spoon_pos=plan.spoon_pos[:, :n],
+        spoon_quat=plan.spoon_quat[:, :n],
+        jaw_target_rad=plan.jaw_target_rad[:, :n],
+        phase=plan.phase[:, :n],
+        bite_check_step=np.minimum(plan.bite_check_step, n - 1),
+    )
+
+
+def test_mocap_spoon_follows_plan_in_free_air(head):
+    """Settle and the approach up to 10 mm before the lips, at 0.2 m/s peak speed: no contact yet."""
+    dt = 2e-3
+    scene = _build(head, "mocap", timestep_s=dt)
+    timing = TrajectoryTiming(settle_s=0.1, approach_speed_m_s=0.2, min_segment_s=0.1)
+    plan = plan_batch([BiteParameters(90, 70, 90, 10)], timing, dt)
+    n = int(np.argmax(plan.spoon_pos[0, :, 0] < 0.010))
+    plan = _truncate(plan, n)
+    controls = controls_for(scene, plan)
+    model = scene.model
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    sd = np.empty((1, n, model.nsensordata))
+    for t in range(n):
+        data.ctrl[:] = controls.ctrl[0, t]
+        data.mocap_pos[scene.mocap_id] = controls.mocap_pos[0, t]
+        data.mocap_quat[scene.mocap_id] = controls.mocap_quat[0, t]
+        mujoco.mj_step(model, data)
+        sd[0, t] = data.sensordata
+    traces = step_traces(sd, scene.layout, plan.spoon_pos, plan.phase, scene.lip_zone_depth_m)
+    assert traces["contact_count"].max() == 0
+    speed = np.linalg.norm(np.diff(plan.spoon_pos[0], axis=0), axis=1).max() / dt
+    tc = SPOON_WELD_SOLREF[0]
+    bound_mm = 1000 * WELD_LAG_FACTOR * speed * (2 * tc + dt)
+    error = traces["spoon_error_mm"][0]
+    assert error.max() < bound_mm, f"max tracking error {error.max():.2f} mm > {bound_mm:.2f} mm"
+    # ... and it is a lag, not slack: at rest (settle) the spoon sits on its target.
+    assert error[: plan.segment_end[0, 0]].max() < 0.05
+
+
+def test_controls_for_shapes(head):
+    dt = 2e-3
+    plan = plan_batch(
+        [BiteParameters(90, 50, 90, 0), BiteParameters(100, 60, 80, 20)], TrajectoryTiming(), dt
+    )
+    plan = _truncate(plan, 60)  # the arm tier solves IK per step: keep it short
+    for tier in TIERS:
+        scene = _build(head, tier, timestep_s=dt)
+        c = controls_for(scene, plan)
+        assert c.ctrl.shape == (2, 60, scene.model.nu) and c.batch_size == 2 and c.nstep == 60
+        np.testing.assert_array_equal(c.ctrl[:, :, scene.jaw_actuator], plan.jaw_target_rad)
+        if scene.mocap_id is None:
+            assert c.mocap_pos is None and c.mocap_quat is None
+            assert tier == "arm"
+            # Servo targets start at the arm's home configuration (the start pose of every plan).
+            home = scene.init_qpos[scene.arm_qpos_adr]
+            np.testing.assert_allclose(
+                c.ctrl[:, 0, scene.arm_actuators], np.broadcast_to(home, (2, 6)), atol=1e-3
+            )
+        else:
+            assert c.mocap_pos.shape == (2, 60, 3) and c.mocap_quat.shape == (2, 60, 4)
+            assert c.mocap_pos.dtype == np.float64
+            np.testing.assert_array_equal(c.mocap_pos, plan.spoon_pos)
+
+
+def test_unknown_tier_names_the_options(head):
+    with pytest.raises(SceneError) as info:
+        build_scene(head, SceneOptions(tier="soft"))
+    assert "'soft'" in str(info.value) and all(t in str(info.value) for t in TIERS)
+
+
+def test_unknown_integrator_and_solver_name_the_options(head):
+    with pytest.raises(SceneError, match=r"'RK4'.*\['Euler', 'discrete', 'implicitfast'\]"):
+        build_scene(head, SceneOptions(integrator="RK4"))
+    with pytest.raises(SceneError, match=r"'PGS'.*\['CG', 'Newton'\]"):
+        build_scene(head, SceneOptions(solver="PGS"))
+
+
+@pytest.mark.parametrize("tier", ["mocap", "arm"])
+def test_implicitfast_with_flex_is_refused(head, tier):
+    with pytest.raises(SceneError, match="flex"):
+        build_scene(head, SceneOptions(tier=tier, integrator="implicitfast"))
