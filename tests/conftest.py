@@ -1,7 +1,7 @@
 """Shared fixtures and markers. Keep this file small: a fixture belongs here only if several test
 modules use it.
 
-- ``head``: the shipped 342-vertex default head (``mjxbite.head.build.default_head()``), loaded once per
+- ``head``: the shipped default head (``mjxbite.head.build.default_head()``), loaded once per
   session. Treat it as read-only (``with_material`` and ``build_scene`` copy it; nothing mutates it).
 - ``has_cuda``: whether a CUDA device is visible to Warp (``mjxbite.engines.select.cuda_available``).
 - ``@pytest.mark.gpu`` (declared in pyproject.toml): the test needs a CUDA device; it is skipped with a

@@ -1,6 +1,6 @@
 """mjxbite.engines.cpu (the C MuJoCo reference) and the fault detectors of mjxbite.engines.base.
 
-CI-sized: the shipped 342-vertex head, short timings (a whole bite transfer is 2197 steps at dt 2 ms).
+CI-sized: the shipped default head (366 vertices), short timings (a whole bite transfer is 2197 steps at dt 2 ms).
 dt 2 ms is stable for the soft tiers (measured: no warning, no NaN over the whole bite); the rigid tier
 runs implicitfast, as MJX-JAX needs.
 """
