@@ -27,18 +27,10 @@ from mjxbite.config import load_config, with_overrides
 from mjxbite.engines.select import make_engine
 from mjxbite.metrics import trajectory_metrics
 from mjxbite.scene import scene_from_config
-from mjxbite.trajectory import TrajectoryBatch, plan_batch
+from mjxbite.trajectory import SHORT_TIMING, TrajectoryBatch, plan_batch
 
-#: Fast but plausible timing so that contact happens inside a short benchmark window.
-FAST_TIMING = {
-    "timing.settle_s": 0.1,
-    "timing.approach_speed_m_s": 0.15,
-    "timing.exit_speed_m_s": 0.15,
-    "timing.rotate_speed_deg_s": 60.0,
-    "timing.min_segment_s": 0.1,
-    "timing.close_s": 0.5,
-    "timing.bite_hold_s": 0.2,
-}
+#: Short timing so that contact happens inside a short benchmark window.
+FAST_TIMING = {f"timing.{name}": value for name, value in dataclasses.asdict(SHORT_TIMING).items()}
 
 
 def _window(plan: TrajectoryBatch, rows: np.ndarray, steps: int) -> TrajectoryBatch:

@@ -26,6 +26,7 @@ from mjxbite.schema import PARAMETER_NAMES, Phase
 
 __all__ = [
     "SEGMENT_NAMES",
+    "SHORT_TIMING",
     "BiteParameters",
     "TrajectoryBatch",
     "TrajectoryTiming",
@@ -109,6 +110,19 @@ SEGMENT_NAMES: tuple[str, ...] = (
 )
 _SEGMENT_PHASE = np.array(
     [Phase.SETTLE, Phase.ENTRY, Phase.ENTRY, Phase.CLOSING, Phase.BITE] + [Phase.EXIT] * 4, dtype=np.int8
+)
+
+
+#: A short schedule (twice the default speeds, short holds) for tests, smoke runs and benchmarks: every
+#: phase of a bite transfer in about 4.4 s. Not for results: the speeds change the forces.
+SHORT_TIMING = TrajectoryTiming(
+    settle_s=0.1,
+    approach_speed_m_s=0.2,
+    exit_speed_m_s=0.2,
+    rotate_speed_deg_s=60.0,
+    min_segment_s=0.1,
+    close_s=0.4,
+    bite_hold_s=0.2,
 )
 
 

@@ -23,18 +23,10 @@ from mjxbite.engines.cpu import CpuEngine
 from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, trajectory_metrics
 from mjxbite.scene import SceneOptions, build_scene
 from mjxbite.schema import Status
-from mjxbite.trajectory import BiteParameters, TrajectoryTiming, plan_batch
+from mjxbite.trajectory import SHORT_TIMING, BiteParameters, plan_batch
 
 DT = 2e-3
-FAST = TrajectoryTiming(
-    settle_s=0.1,
-    approach_speed_m_s=0.2,
-    exit_speed_m_s=0.2,
-    rotate_speed_deg_s=60,
-    min_segment_s=0.1,
-    close_s=0.4,
-    bite_hold_s=0.2,
-)
+FAST = SHORT_TIMING
 STRAIGHT = BiteParameters(90, 70, 90, 10)
 TILTED = BiteParameters(100, 80, 80, 40)
 TIERS = {

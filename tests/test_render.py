@@ -13,17 +13,9 @@ import pytest
 from mjxbite import render
 from mjxbite.render import RenderBackendError, RenderStyle, force_color, frame_steps, render_bite
 from mjxbite.schema import Phase
-from mjxbite.trajectory import BiteParameters, TrajectoryTiming, plan_batch
+from mjxbite.trajectory import SHORT_TIMING, BiteParameters, TrajectoryTiming, plan_batch
 
-SHORT = TrajectoryTiming(
-    settle_s=0.1,
-    approach_speed_m_s=0.2,
-    exit_speed_m_s=0.2,
-    rotate_speed_deg_s=60,
-    min_segment_s=0.1,
-    close_s=0.4,
-    bite_hold_s=0.2,
-)
+SHORT = SHORT_TIMING
 DT = 2e-3
 OPTIMUM = BiteParameters(90, 70, 90, 10)
 SMALL = RenderStyle(width=320, height=240)
