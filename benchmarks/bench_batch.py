@@ -53,7 +53,7 @@ def _window(plan: TrajectoryBatch, rows: np.ndarray, steps: int) -> TrajectoryBa
 
 def _metrics(result, plan: TrajectoryBatch, scene) -> dict[str, np.ndarray]:
     tol = np.radians(plan.timing.bite_jaw_tolerance_deg)
-    return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol, scene.layout.contact_slots)
+    return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol)
 
 
 def _rel(a: np.ndarray, b: np.ndarray) -> float:

@@ -58,6 +58,7 @@ def step_traces(
     tip = sensordata[..., layout.tip_pos_adr : layout.tip_pos_adr + 3]
     traces = {
         "force_mean_n": force_mean,
+        "force_sum_n": normal.sum(axis=-1),
         "contact_count": found,
         "max_contact_force_n": normal.max(axis=-1, initial=0.0),
         "net_force_n": sensordata[..., layout.net_adr : layout.net_adr + 3],
@@ -81,12 +82,12 @@ def trajectory_metrics(
     dt: float,
     bite_check_step: np.ndarray,
     bite_jaw_tolerance_rad: float,
-    contact_slots: int,
 ) -> dict[str, np.ndarray]:
     """Per-trajectory metrics (``schema.METRIC_NAMES``) from full traces of shape (B, T).
 
-    ``contact_slots`` is the readout's K: f_t is a mean over min(count, K) contacts, so the summed normal
-    force at a step is f_t * min(count, K).
+    f_t, the paper's metric, is a mean per contact point, so it depends on how many points an engine's
+    collision pipeline makes of one touch (C MuJoCo and MuJoCo Warp differ by ~2x on the flex); the
+    summed normal force does not, and the ``*_summed_*`` metrics report it.
     """
     phase = traces["phase"]
     # DONE steps are padding to the batch's (or sweep's) common length: they are not part of the
@@ -95,10 +96,13 @@ def trajectory_metrics(
     f = np.where(live, traces["force_mean_n"].astype(np.float64), 0.0)
     count = np.where(live, traces["contact_count"], 0)
     lip = np.where(live, traces["lip_force_n"].astype(np.float64), 0.0)
+    load = np.where(live, traces["force_sum_n"].astype(np.float64), 0.0)
     out: dict[str, np.ndarray] = {
         "peak_force_n": f.max(axis=1),
         "total_force_n": f.sum(axis=1),
         "impulse_n_s": f.sum(axis=1) * dt,
+        "peak_summed_force_n": load.max(axis=1),
+        "summed_impulse_n_s": load.sum(axis=1) * dt,
         "max_contact_force_n": np.where(live, traces["max_contact_force_n"], 0)
         .max(axis=1)
         .astype(np.float64),
@@ -108,7 +112,7 @@ def trajectory_metrics(
         masked = np.where(mask, f, 0.0)
         out[f"{name}_peak_force_n"] = masked.max(axis=1)
         out[f"{name}_total_force_n"] = masked.sum(axis=1)
-    summed = (f * np.minimum(count, contact_slots)).sum(axis=1)
+    summed = load.sum(axis=1)
     out["lip_force_share"] = np.where(
         summed > 0, np.minimum(lip.sum(axis=1) / np.maximum(summed, 1e-12), 1.0), 0.0
     )

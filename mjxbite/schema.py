@@ -43,6 +43,7 @@ class Status(enum.IntEnum):
 #: Per-step trace fields every engine produces: name -> (trailing shape, dtype).
 TRACE_FIELDS: dict[str, tuple[tuple[int, ...], np.dtype]] = {
     "force_mean_n": ((), np.dtype(np.float32)),  # f_t: mean normal force over spoon-head contacts
+    "force_sum_n": ((), np.dtype(np.float32)),  # summed normal force: the whole load on the head
     "contact_count": ((), np.dtype(np.int16)),
     "max_contact_force_n": ((), np.dtype(np.float32)),
     "net_force_n": ((3,), np.dtype(np.float32)),  # world-frame net force of the spoon on the head
@@ -57,6 +58,8 @@ METRIC_NAMES: tuple[str, ...] = (
     "peak_force_n",  # max_t f_t
     "total_force_n",  # sum_t f_t (the paper's "total"; depends on dt)
     "impulse_n_s",  # sum_t f_t * dt (independent of dt)
+    "peak_summed_force_n",  # max_t of the summed normal force (independent of how many contact points)
+    "summed_impulse_n_s",  # sum_t summed normal force * dt
     "max_contact_force_n",  # largest single-contact normal force
     "entry_peak_force_n",
     "entry_total_force_n",

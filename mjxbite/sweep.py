@@ -160,7 +160,6 @@ def simulate_points(
         plan.dt,
         plan.bite_check_step,
         math.radians(timing.bite_jaw_tolerance_deg),
-        scene.layout.contact_slots,
     )
     return BatchOutcome(
         indices=np.arange(len(points), dtype=np.int64) if indices is None else np.asarray(indices, np.int64),

@@ -60,7 +60,7 @@ def truncate(plan, n: int):
 
 def metrics(result: EngineResult, plan, scene) -> dict[str, np.ndarray]:
     tol = np.deg2rad(plan.timing.bite_jaw_tolerance_deg)
-    return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol, scene.layout.contact_slots)
+    return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol)
 
 
 @pytest.fixture(scope="module")

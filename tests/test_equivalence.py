@@ -60,13 +60,11 @@ def cumulative_error(a: np.ndarray, b: np.ndarray) -> float:
 
 def compare(ref: EngineResult, other: EngineResult, scene, plan) -> list[dict[str, float]]:
     """Per trajectory: relative errors of other vs ref (reference = C MuJoCo) for the compared numbers."""
-    slots = scene.layout.contact_slots
     tol = np.deg2rad(plan.timing.bite_jaw_tolerance_deg)
-    m = [trajectory_metrics(r.traces, plan.dt, plan.bite_check_step, tol, slots) for r in (ref, other)]
+    m = [trajectory_metrics(r.traces, plan.dt, plan.bite_check_step, tol) for r in (ref, other)]
 
     def summed(r: EngineResult, b: int) -> np.ndarray:
-        tr = r.traces
-        return tr["force_mean_n"][b].astype(np.float64) * np.minimum(tr["contact_count"][b], slots)
+        return r.traces["force_sum_n"][b].astype(np.float64)
 
     out = []
     for b in range(plan.batch_size):

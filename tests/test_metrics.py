@@ -69,7 +69,7 @@ def test_more_contacts_than_slots_mean_over_k_count_all():
     assert tr["force_mean_n"][0, 0] == pytest.approx(5.0)
     assert tr["contact_count"][0, 0] == 7
     assert tr["max_contact_force_n"][0, 0] == 8.0
-    m = trajectory_metrics(tr, DT, np.array([0]), 0.1, K)
+    m = trajectory_metrics(tr, DT, np.array([0]), 0.1)
     # Summed force = f_t * min(count, K) = 20 N, all in the lip zone -> share 1.
     assert m["lip_force_share"][0] == pytest.approx(1.0)
 
@@ -80,7 +80,7 @@ def test_lip_zone_by_contact_x():
     put_contacts(sd, 0, 0, [(1.0, 0.0), (2.0, -0.011), (4.0, -0.013), (8.0, -0.06)])
     tr = traces_of(sd)
     assert tr["lip_force_n"][0, 0] == pytest.approx(3.0)
-    m = trajectory_metrics(tr, DT, np.array([0]), 0.1, K)
+    m = trajectory_metrics(tr, DT, np.array([0]), 0.1)
     assert m["lip_force_share"][0] == pytest.approx(3.0 / 15.0)
 
 
@@ -120,7 +120,7 @@ def _phased_batch() -> tuple[dict, np.ndarray]:
 
 def test_trajectory_metrics_by_hand():
     tr, check = _phased_batch()
-    m = trajectory_metrics(tr, DT, check, bite_jaw_tolerance_rad=0.05, contact_slots=K)
+    m = trajectory_metrics(tr, DT, check, bite_jaw_tolerance_rad=0.05)
     assert set(m) == set(METRIC_NAMES)
     assert all(v.shape == (2,) and v.dtype == np.float64 for v in m.values())
     np.testing.assert_allclose(m["peak_force_n"], [7.0, 5.0])
@@ -143,16 +143,16 @@ def test_trajectory_metrics_by_hand():
 def test_done_padding_does_not_change_metrics():
     """A trajectory's metrics do not depend on how much padding its batch-mates force on it."""
     tr, check = _phased_batch()
-    full = trajectory_metrics(tr, DT, check, 0.05, K)
+    full = trajectory_metrics(tr, DT, check, 0.05)
     cut = {name: v[1:2, :7] for name, v in tr.items()}
-    alone = trajectory_metrics(cut, DT, check[1:], 0.05, K)
+    alone = trajectory_metrics(cut, DT, check[1:], 0.05)
     for name in METRIC_NAMES:
         assert alone[name][0] == full[name][1], name
 
 
 def test_no_contact_gives_zero_metrics_and_onset_minus_one():
     tr = traces_of(readout(5, batch=1))
-    m = trajectory_metrics(tr, DT, np.array([4]), 0.05, K)
+    m = trajectory_metrics(tr, DT, np.array([4]), 0.05)
     assert m["contact_onset_step"][0] == -1
     for name in ("peak_force_n", "total_force_n", "impulse_n_s", "lip_force_share", "bite_detected"):
         assert m[name][0] == 0.0, name
@@ -176,7 +176,7 @@ def test_bite_detected_rules(jaw, lip_x, expected):
         put_contacts(sd, 0, 2, [(3.0, lip_x)])
     put_contacts(sd, 0, 3, [(3.0, 0.0)])  # lip contact one step after the check does not count
     sd[0, 3, LAYOUT.jaw_adr] = 0.0
-    m = trajectory_metrics(traces_of(sd), DT, np.array([2]), 0.05, K)
+    m = trajectory_metrics(traces_of(sd), DT, np.array([2]), 0.05)
     assert m["bite_detected"][0] == expected
 
 
@@ -184,5 +184,18 @@ def test_bite_check_step_past_the_end_is_clipped():
     sd = readout(3)
     sd[0, 2, LAYOUT.jaw_adr] = 0.0
     put_contacts(sd, 0, 2, [(3.0, 0.0)])
-    m = trajectory_metrics(traces_of(sd), DT, np.array([10]), 0.05, K)
+    m = trajectory_metrics(traces_of(sd), DT, np.array([10]), 0.05)
     assert m["bite_detected"][0] == 1.0
+
+
+def test_summed_force_does_not_depend_on_how_many_points_a_touch_makes():
+    # The same 6 N touch reported as one contact point or as three: f_t differs 3x, the load does not.
+    one, three = readout(2), readout(2)
+    put_contacts(one, 0, 1, [(6.0, 0.0)])
+    put_contacts(three, 0, 1, [(2.0, 0.0), (2.0, 0.0), (2.0, 0.0)])
+    m_one = trajectory_metrics(traces_of(one), DT, np.array([1]), 0.05)
+    m_three = trajectory_metrics(traces_of(three), DT, np.array([1]), 0.05)
+    np.testing.assert_array_equal(traces_of(three)["force_sum_n"][0], [0.0, 6.0])
+    assert m_one["peak_force_n"][0] == pytest.approx(3 * m_three["peak_force_n"][0])
+    assert m_one["peak_summed_force_n"][0] == pytest.approx(m_three["peak_summed_force_n"][0]) == 6.0
+    assert m_one["summed_impulse_n_s"][0] == pytest.approx(6.0 * DT)
