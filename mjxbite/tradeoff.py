@@ -664,7 +664,8 @@ def pareto_plot(frame: Any, path: str | Path, title: str = "") -> Path:
         ax.set_xlabel("cost: wall seconds per trajectory")
         ax.set_ylabel(ylabel, fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
     fig.suptitle(title or "speed vs accuracy")
     fig.tight_layout()
     path = Path(path)

@@ -170,3 +170,21 @@ def test_reduced_extremes_run_to_completion():
     assert (sim[sim["config"] == "extremes-dt5ms"]["status"] == "warning").all()
     summary = frame.attrs["summary"]
     assert summary["extremes-dt5ms"] == {"warning": 2, "input error": 1}
+
+
+@pytest.mark.gpu
+def test_warp_labels_nan_trajectory_only(scene2ms):
+    """MuJoCo Warp raises no MuJoCo warnings: a NaN spoon target must be caught by the readout detectors
+    (DIVERGED, or OVERFLOW if the NaN blows the contact buffers) with the batch-mate OK. Measured on Warp's
+    CPU device (~2 min, hence GPU-only in CI): OVERFLOW, failed_step 0 = the start of the chunk whose
+    overflow flags were set (Warp reports overflow per chunk of steps, not per step)."""
+    from mjxbite.engines.warp import WarpEngine
+
+    plan = _plan(scene2ms, n=200)
+    plan.spoon_pos[1, 100:] = np.nan
+    r = WarpEngine().run(scene2ms, plan)
+    assert r.status[0] == Status.OK and r.failed_step[0] == -1
+    assert r.status[1] in (Status.DIVERGED, Status.OVERFLOW)
+    assert 0 <= r.failed_step[1] <= 102
+    assert r.messages[1]
+    assert np.isfinite(r.traces["force_mean_n"]).all()
