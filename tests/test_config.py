@@ -119,7 +119,9 @@ def test_extremes_grid_and_variants():
     for corner in itertools.product([80, 110], [50, 100], [80, 120], [0, 40]):
         assert tuple(map(float, corner)) in pts
     assert {60.0, 130.0} <= {p[0] for p in pts}
-    assert 120.0 in {p[1] for p in pts}
+    # d = 120 mm is past the default head's 105 mm cavity: an input error the planner reports (tested in
+    # tests/test_stability.py), so it is kept out of the runnable grid.
+    assert 120.0 not in {p[1] for p in pts}
     subs = {c.name: c for c in expand_variants(cfg)}
     assert subs["extremes"] == dataclasses.replace(cfg, variants=())
     assert subs["extremes-stiff"].head.young_pa == 5e5
