@@ -33,24 +33,6 @@ from mjxbite.trajectory import SHORT_TIMING, TrajectoryBatch, plan_batch
 FAST_TIMING = {f"timing.{name}": value for name, value in dataclasses.asdict(SHORT_TIMING).items()}
 
 
-def _window(plan: TrajectoryBatch, rows: np.ndarray, steps: int) -> TrajectoryBatch:
-    steps = min(steps, plan.nstep)
-
-    def cut(a: np.ndarray) -> np.ndarray:
-        return np.ascontiguousarray(a[rows, :steps])
-
-    return dataclasses.replace(
-        plan,
-        spoon_pos=cut(plan.spoon_pos),
-        spoon_quat=cut(plan.spoon_quat),
-        jaw_target_rad=cut(plan.jaw_target_rad),
-        phase=cut(plan.phase),
-        bite_check_step=np.minimum(plan.bite_check_step[rows], steps - 1),
-        params=plan.params[rows],
-        nstep=steps,
-    )
-
-
 def _metrics(result, plan: TrajectoryBatch, scene) -> dict[str, np.ndarray]:
     tol = np.radians(plan.timing.bite_jaw_tolerance_deg)
     return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol)
@@ -85,7 +67,7 @@ def run(args: argparse.Namespace) -> dict:
             points, cfg.timing.to_timing(), args.dt, max_insertion_depth_mm=scene.head_info["cavity_depth_mm"]
         )
         ref_rows = np.arange(args.reference)
-        ref_plan = _window(full, ref_rows, args.steps)
+        ref_plan = full.select(ref_rows, args.steps)
         reference = make_engine("cpu", workers=0).run(scene, ref_plan)
         ref_metrics = _metrics(reference, ref_plan, scene)
 
@@ -94,7 +76,7 @@ def run(args: argparse.Namespace) -> dict:
         for threads in sorted({1, cores}):
             # One trajectory per thread: C MuJoCo's rate per thread does not depend on the batch.
             cpu_batch = args.cpu_batch or threads
-            plan = _window(full, np.arange(cpu_batch) % len(points), args.steps)
+            plan = full.select(np.arange(cpu_batch) % len(points), args.steps)
             res = make_engine("cpu", workers=threads).run(scene, plan)
             ws = cpu_batch * plan.nstep / res.run_s
             baseline[threads] = ws
@@ -117,7 +99,7 @@ def run(args: argparse.Namespace) -> dict:
                 continue
             for batch in args.batch_sizes:
                 rows = np.arange(batch) % len(points)
-                plan = _window(full, rows, args.steps)
+                plan = full.select(rows, args.steps)
                 engine = make_engine(engine_name)
                 why = engine.unsupported(scene)
                 if why:

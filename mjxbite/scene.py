@@ -16,6 +16,7 @@ collide with nothing, so every contact the engines see is a spoon-head contact.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -455,16 +456,6 @@ def scene_from_config(cfg: SweepConfig) -> Scene:
     material = SoftMaterial(young_pa=young, poisson=poisson, mass_kg=hc.mass_kg, damping=base.damping)
     tendon = TendonMaterial(hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m)
     head = with_material(head, material, tendon)
-    sc = cfg.scene
-    options = SceneOptions(
-        tier=sc.tier,
-        timestep_s=sc.timestep_s,
-        integrator=sc.integrator,
-        solver=sc.solver,
-        iterations=sc.iterations,
-        tolerance=sc.tolerance,
-        gravity=sc.gravity,
-        contact_slots=sc.contact_slots,
-        robot=sc.robot,
-    )
+    # SceneConfig's fields are SceneOptions' minus the spoon, which a config does not change.
+    options = SceneOptions(**dataclasses.asdict(cfg.scene))
     return build_scene(head, options)

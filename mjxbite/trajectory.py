@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
@@ -152,6 +152,25 @@ class TrajectoryBatch:
     def length(self) -> np.ndarray:
         """(B,) number of steps before padding."""
         return self.segment_end[:, -1].copy()
+
+    def select(self, rows: np.ndarray | slice = slice(None), nstep: int | None = None) -> TrajectoryBatch:
+        """The trajectories ``rows``, cut to their first ``nstep`` steps (benchmark windows, short tests)."""
+        n = self.nstep if nstep is None else min(nstep, self.nstep)
+
+        def cut(a: np.ndarray) -> np.ndarray:
+            return np.ascontiguousarray(a[rows, :n])
+
+        return replace(
+            self,
+            nstep=n,
+            spoon_pos=cut(self.spoon_pos),
+            spoon_quat=cut(self.spoon_quat),
+            jaw_target_rad=cut(self.jaw_target_rad),
+            phase=cut(self.phase),
+            bite_check_step=np.minimum(self.bite_check_step[rows], n - 1),
+            params=self.params[rows],
+            segment_end=np.minimum(self.segment_end[rows], n),
+        )
 
 
 def validate_parameters(

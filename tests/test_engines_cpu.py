@@ -7,7 +7,6 @@ runs implicitfast, as MJX-JAX needs.
 
 from __future__ import annotations
 
-import dataclasses
 import warnings
 
 import numpy as np
@@ -44,18 +43,6 @@ def scene_for(head, tier: str):
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message=".*empty prefix.*")  # the arm's tool attach
         return build_scene(head, TIERS[tier])
-
-
-def truncate(plan, n: int):
-    return dataclasses.replace(
-        plan,
-        nstep=n,
-        spoon_pos=plan.spoon_pos[:, :n],
-        spoon_quat=plan.spoon_quat[:, :n],
-        jaw_target_rad=plan.jaw_target_rad[:, :n],
-        phase=plan.phase[:, :n],
-        bite_check_step=np.minimum(plan.bite_check_step, n - 1),
-    )
 
 
 def metrics(result: EngineResult, plan, scene) -> dict[str, np.ndarray]:
@@ -99,7 +86,7 @@ def test_deterministic_and_independent_of_workers(bites, head):
     """Same inputs -> identical traces, whatever the thread count and batch-mates."""
     scene, full_plan, full = bites["mocap"]
     n = int(full.traces["contact_count"][0].nonzero()[0][0]) + 60  # 60 steps into contact
-    plan = truncate(plan_batch([STRAIGHT, TILTED], FAST, DT), n)
+    plan = plan_batch([STRAIGHT, TILTED], FAST, DT).select(nstep=n)
     one = CpuEngine(workers=1).run(scene, plan)
     two = CpuEngine(workers=2).run(scene, plan)
     assert one.traces["contact_count"][0].any()
@@ -112,7 +99,7 @@ def test_deterministic_and_independent_of_workers(bites, head):
 def test_blow_up_is_labelled_and_the_rest_of_the_batch_carries_on(head):
     """Trajectory 1's target jumps through the palate into the skull: the weld drives the spoon into it."""
     scene = scene_for(head, "mocap")
-    plan = truncate(plan_batch([STRAIGHT, STRAIGHT], FAST, DT), 200)
+    plan = plan_batch([STRAIGHT, STRAIGHT], FAST, DT).select(nstep=200)
     plan.spoon_pos = plan.spoon_pos.copy()
     jump = 100
     plan.spoon_pos[1, jump:] = (-0.10, 0.0, 0.08)

@@ -40,18 +40,6 @@ TILTED = BiteParameters(100, 80, 80, 40)
 ONSET_TOL_STEPS = 2
 
 
-def truncate(plan, n: int):
-    return dataclasses.replace(
-        plan,
-        nstep=n,
-        spoon_pos=plan.spoon_pos[:, :n],
-        spoon_quat=plan.spoon_quat[:, :n],
-        jaw_target_rad=plan.jaw_target_rad[:, :n],
-        phase=plan.phase[:, :n],
-        bite_check_step=np.minimum(plan.bite_check_step, n - 1),
-    )
-
-
 def cumulative_error(a: np.ndarray, b: np.ndarray) -> float:
     """max_t |F_a(t) - F_b(t)| / F_a(T), F = cumulative sum (dt cancels)."""
     fa, fb = np.cumsum(a.astype(np.float64)), np.cumsum(b.astype(np.float64))
@@ -166,7 +154,7 @@ def warp_cpu_runs(head):
     from mjxbite.engines.warp import WarpEngine
 
     scene = build_scene(head, SceneOptions(tier="mocap", timestep_s=DT))
-    plan = truncate(plan_batch([STRAIGHT], SHORT, DT), WARP_CPU_STEPS)
+    plan = plan_batch([STRAIGHT], SHORT, DT).select(nstep=WARP_CPU_STEPS)
     scene = at_first_pose(scene, plan)
     ref = CpuEngine(workers=1).run(scene, plan)
     other = WarpEngine(device="cpu", chunk_steps=WARP_CPU_STEPS).run(scene, plan)

@@ -61,7 +61,7 @@ def test_tier_holds_still_without_warnings(tier_scene):
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
     plan = plan_batch([BiteParameters(90, 50, 90, 0)], TrajectoryTiming(), model.opt.timestep)
-    controls = controls_for(scene, _truncate(plan, 1))
+    controls = controls_for(scene, plan.select(nstep=1))
     data.ctrl[:] = controls.ctrl[0, 0]
     if scene.mocap_id is not None:
         data.mocap_pos[scene.mocap_id] = controls.mocap_pos[0, 0]
@@ -103,18 +103,6 @@ def test_readout_layout_matches_model_sensors(tier_scene):
     np.testing.assert_allclose(tip, data.site(SPOON_SITE).xpos)
 
 
-def _truncate(plan, n: int):
-    return dataclasses.replace(
-        plan,
-        nstep=n,
-        spoon_pos=plan.spoon_pos[:, :n],
-        spoon_quat=plan.spoon_quat[:, :n],
-        jaw_target_rad=plan.jaw_target_rad[:, :n],
-        phase=plan.phase[:, :n],
-        bite_check_step=np.minimum(plan.bite_check_step, n - 1),
-    )
-
-
 def test_mocap_spoon_follows_plan_in_free_air(head):
     """Settle and the approach up to 10 mm before the lips, at 0.2 m/s peak speed: no contact yet."""
     dt = 2e-3
@@ -122,7 +110,7 @@ def test_mocap_spoon_follows_plan_in_free_air(head):
     timing = TrajectoryTiming(settle_s=0.1, approach_speed_m_s=0.2, min_segment_s=0.1)
     plan = plan_batch([BiteParameters(90, 70, 90, 10)], timing, dt)
     n = int(np.argmax(plan.spoon_pos[0, :, 0] < 0.010))
-    plan = _truncate(plan, n)
+    plan = plan.select(nstep=n)
     controls = controls_for(scene, plan)
     model = scene.model
     data = mujoco.MjData(model)
@@ -150,7 +138,7 @@ def test_controls_for_shapes(head):
     plan = plan_batch(
         [BiteParameters(90, 50, 90, 0), BiteParameters(100, 60, 80, 20)], TrajectoryTiming(), dt
     )
-    plan = _truncate(plan, 60)  # the arm tier solves IK per step: keep it short
+    plan = plan.select(nstep=60)  # the arm tier solves IK per step: keep it short
     for tier in TIERS:
         scene = _build(head, tier, timestep_s=dt)
         c = controls_for(scene, plan)

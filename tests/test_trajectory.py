@@ -289,3 +289,15 @@ def test_bad_timing():
         TrajectoryTiming(close_s=float("nan"))
     with pytest.raises(ValueError, match="params"):
         plan_batch(np.zeros((2, 3)), TIMING, DT)
+
+
+def test_select_cuts_rows_and_steps_consistently():
+    plan = plan_batch(
+        [BiteParameters(90, 70, 90, 10), BiteParameters(100, 80, 80, 40)], TrajectoryTiming(), 0.01
+    )
+    cut = plan.select(np.array([1]), nstep=50)
+    assert cut.nstep == 50 and cut.batch_size == 1
+    np.testing.assert_array_equal(cut.spoon_pos[0], plan.spoon_pos[1, :50])
+    np.testing.assert_array_equal(cut.params[0], plan.params[1])
+    assert cut.bite_check_step[0] <= 49 and (cut.segment_end <= 50).all()
+    assert plan.select().nstep == plan.nstep
