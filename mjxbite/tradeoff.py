@@ -34,6 +34,7 @@ Measured results and the recommendation: ``docs/tradeoff.md``; the named presets
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import resource
 import sys
@@ -47,6 +48,7 @@ from typing import Any
 import numpy as np
 
 from mjxbite.config import SweepConfig, config_hash, default_config, with_overrides
+from mjxbite.trajectory import SHORT_TIMING
 
 __all__ = [
     "FAST_TIMING",
@@ -89,15 +91,7 @@ PANELS: dict[str, tuple[tuple[float, float, float, float], ...]] = {
 }
 
 #: Short timing for studies (~2200 steps at 2 ms): every phase present, fewer steps than the default.
-FAST_TIMING: dict[str, float] = {
-    "settle_s": 0.1,
-    "approach_speed_m_s": 0.2,
-    "exit_speed_m_s": 0.2,
-    "rotate_speed_deg_s": 60.0,
-    "min_segment_s": 0.1,
-    "close_s": 0.4,
-    "bite_hold_s": 0.2,
-}
+FAST_TIMING: dict[str, float] = dataclasses.asdict(SHORT_TIMING)
 
 
 @dataclass(frozen=True)
