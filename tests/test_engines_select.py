@@ -82,3 +82,10 @@ def test_unknown_engine_lists_the_names(flex_scene):
             call()
         msg = str(info.value)
         assert "'gpu'" in msg and "auto" in msg and all(name in msg for name in ENGINE_MODULES)
+
+
+def test_requested_warp_without_cuda_says_it_runs_on_the_cpu_device(head):
+    scene = build_scene(head, SceneOptions())
+    engine, reason = select_engine("warp", scene, has_cuda=lambda: False)
+    assert engine.name == "warp"
+    assert "no CUDA device" in reason

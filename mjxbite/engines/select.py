@@ -65,7 +65,11 @@ def select_engine(
                 raise EngineError(message)
             return make_engine("cpu", workers=workers), f"engine cpu ({message}; falling back to cpu)"
         kwargs = {"workers": workers} if requested == "cpu" else {}
-        return cls(**kwargs), f"engine {requested} (requested)"
+        reason = f"engine {requested} (requested)"
+        if requested == "warp" and not has_cuda():
+            # Runs, but on Warp's CPU device: about 70 ms a step, far slower than C MuJoCo.
+            reason = "engine warp (requested; no CUDA device: Warp's CPU device, much slower than cpu)"
+        return cls(**kwargs), reason
     if has_cuda():
         choice = "warp" if scene.has_flex else "mjx"
         try:
