@@ -474,6 +474,7 @@ def iter_bite_frames(
     steps = frame_steps(plan, times_s=times_s, phase=phase, phase_fraction=phase_fraction, fps=fps)
     if info is not None:
         info.update(backend=chosen, plan=plan, scene=scene, steps=steps)
+    from mjxbite.engines.base import apply_inputs
     from mjxbite.scene import controls_for
 
     controls = controls_for(scene, plan)
@@ -492,16 +493,12 @@ def iter_bite_frames(
     if style.tendons:
         opt.tendongroup[4] = 1
         opt.sitegroup[4] = 1
-    mocap = scene.mocap_id
     wanted = set(int(s) for s in steps)
     last = int(steps.max()) if steps.size else -1
     with mujoco.Renderer(view_model, style.height, style.width) as renderer:
         # Step t of the plan is the target at t * dt: the state after applying step t's inputs is frame t.
         for t in range(last + 1):
-            data.ctrl[:] = controls.ctrl[0, t]
-            if mocap is not None:
-                data.mocap_pos[mocap] = controls.mocap_pos[0, t]
-                data.mocap_quat[mocap] = controls.mocap_quat[0, t]
+            apply_inputs(scene, data, controls, 0, t)
             mujoco.mj_step(model, data)
             if t not in wanted:
                 continue

@@ -188,3 +188,15 @@ def test_warp_labels_nan_trajectory_only(scene2ms):
     assert 0 <= r.failed_step[1] <= 102
     assert r.messages[1]
     assert np.isfinite(r.traces["force_mean_n"]).all()
+
+
+def test_warp_refuses_a_model_c_mujoco_rejects_at_step_0():
+    """MuJoCo Warp raises no MuJoCo warnings, so it used to run the stiff dt 5 ms head (which C MuJoCo
+    rejects with mjWARN_INERTIA at step 0) with no label; a C MuJoCo probe now labels the whole batch."""
+    from mjxbite.engines.warp import WarpEngine
+
+    scene = scene_from_config(_cfg(**{"scene.timestep_s": 5e-3, "head.young_pa": 5e5}))
+    r = WarpEngine(device="cpu").run(scene, _plan(scene, n=50))
+    assert r.status.tolist() == [Status.WARNING, Status.WARNING]
+    assert r.failed_step.tolist() == [0, 0]
+    assert all("mjWARN_INERTIA" in m and "not run" in m for m in r.messages)

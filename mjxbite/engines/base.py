@@ -31,6 +31,8 @@ __all__ = [
     "EngineError",
     "EngineResult",
     "TraceBuffer",
+    "apply_inputs",
+    "probe_model_warnings",
     "readout_faults",
 ]
 
@@ -80,6 +82,35 @@ def readout_faults(sensordata: np.ndarray, layout: ReadoutLayout) -> tuple[np.nd
             if first[b] < 0 or step[b] < first[b]:
                 first[b], why[b] = step[b], reason
     return first, why
+
+
+def apply_inputs(scene: Scene, data, controls, row: int, step: int) -> None:
+    """Set C MuJoCo's inputs of trajectory ``row`` at ``step``: ctrl and the spoon's mocap target."""
+    data.ctrl[:] = controls.ctrl[row, step]
+    if scene.mocap_id is not None:
+        data.mocap_pos[scene.mocap_id] = controls.mocap_pos[row, step]
+        data.mocap_quat[scene.mocap_id] = controls.mocap_quat[row, step]
+
+
+def probe_model_warnings(scene: Scene, controls, steps: int = 2) -> str | None:
+    """MuJoCo warnings C MuJoCo raises in the first ``steps`` steps of world 0, or None.
+
+    Engines that raise no MuJoCo warnings (MuJoCo Warp) run this probe so that a model C MuJoCo rejects
+    at once (e.g. ``mjWARN_INERTIA``: the M+K solve of a too stiff flex did not converge) is labelled,
+    not simulated as if nothing were wrong.
+    """
+    import mujoco
+
+    model = scene.model
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    for t in range(min(steps, controls.nstep)):
+        apply_inputs(scene, data, controls, 0, t)
+        mujoco.mj_step(model, data)
+        names = [mujoco.mjtWarning(i).name for i, w in enumerate(data.warning) if w.number]
+        if names:
+            return f"C MuJoCo raised {', '.join(names)} at step {t} on this model"
+    return None
 
 
 class TraceBuffer:

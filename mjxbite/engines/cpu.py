@@ -16,7 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 import mujoco
 import numpy as np
 
-from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer
+from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer, apply_inputs
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -66,17 +66,13 @@ class CpuEngine(Engine):
         model = scene.model
         data = mujoco.MjData(model)
         mujoco.mj_setState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-        mocap = scene.mocap_id
         nstep = controls.nstep
         readout = np.empty((1, min(CHUNK_STEPS, nstep), model.nsensordata))
         for start in range(0, nstep, CHUNK_STEPS):
             stop = min(start + CHUNK_STEPS, nstep)
             failed = None
             for t in range(start, stop):
-                data.ctrl[:] = controls.ctrl[row, t]
-                if mocap is not None:
-                    data.mocap_pos[mocap] = controls.mocap_pos[row, t]
-                    data.mocap_quat[mocap] = controls.mocap_quat[row, t]
+                apply_inputs(scene, data, controls, row, t)
                 mujoco.mj_step(model, data)
                 readout[0, t - start] = data.sensordata
                 if any(w.number for w in data.warning):

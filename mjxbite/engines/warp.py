@@ -19,7 +19,14 @@ import time
 import mujoco
 import numpy as np
 
-from mjxbite.engines.base import Engine, EngineError, EngineResult, Progress, TraceBuffer
+from mjxbite.engines.base import (
+    Engine,
+    EngineError,
+    EngineResult,
+    Progress,
+    TraceBuffer,
+    probe_model_warnings,
+)
 from mjxbite.scene import Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -77,6 +84,13 @@ class WarpEngine(Engine):
         model = scene.model
         controls = controls_for(scene, plan)
         nworld, nstep = controls.batch_size, controls.nstep
+        rejected = probe_model_warnings(scene, controls)
+        if rejected:
+            # A model-level failure (same for every world at t = 0): label the batch, simulate nothing.
+            buffer = TraceBuffer(scene, plan)
+            for world in range(nworld):
+                buffer.fail(world, 0, Status.WARNING, f"{rejected}; MuJoCo Warp raises no warnings: not run")
+            return buffer.result(device="warp (not run)")
         t_compile = time.perf_counter()
         data0 = mujoco.MjData(model)
         mujoco.mj_setState(model, data0, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
