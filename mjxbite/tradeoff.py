@@ -129,9 +129,9 @@ KNOBS: dict[str, dict[str, list[tuple[str, dict[str, Any], float]]]] = {
     },
     # precision/engine and tier are categorical; their "finest" is the reference engine / soft mocap.
     "precision": {
-        "small": [("cpu float64", {}, 64), ("warp float32", {"@engine": "warp"}, 32)],
+        "small": [("cpu float64", {"@engine": "cpu"}, 64), ("warp float32", {"@engine": "warp"}, 32)],
         "full": [
-            ("cpu float64", {}, 64),
+            ("cpu float64", {"@engine": "cpu"}, 64),
             ("warp float32", {"@engine": "warp"}, 32),
             (
                 "mjx float32 (rigid)",

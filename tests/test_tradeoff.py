@@ -135,3 +135,10 @@ def test_cli_parses_and_calls(monkeypatch, tmp_path, capsys):
     assert (tmp_path / "tradeoff.csv").is_file() and (tmp_path / "tradeoff_pareto.png").is_file()
     assert tradeoff.main(["--knobs", "bogus", "--out", str(tmp_path)]) == 2
     assert "unknown knob" in capsys.readouterr().err
+
+
+def test_precision_knob_always_compares_warp_float32_with_cpu_float64():
+    # Whatever engine is studied, the float64 entry is C MuJoCo (it used to follow --engine warp).
+    for engine in ("cpu", "warp"):
+        settings = tradeoff.knob_settings("precision", "small", engine=engine)
+        assert [s.engine for s in settings] == ["cpu", "warp"]
