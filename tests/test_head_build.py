@@ -174,3 +174,17 @@ def test_cli_user_errors_exit_2_with_one_line(args, message, tmp_path):
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], result.stderr
+
+
+def test_lip_landmarks_widen_for_a_coarse_mesh_and_fail_clearly_without_a_face():
+    from mjxbite.head.build import HeadError, _lip_vertices
+    from mjxbite.head.tetra import TetMesh
+
+    unit = np.array([[0, 0, 0], [0.004, 0, 0], [0, 0.004, 0], [0, 0, 0.004]], float)
+    above = unit + [0.0, 0.0, 0.010]  # in front of the lips, above the mouth
+    below = unit + [-0.040, 0.0, -0.020]  # only a deeper search window reaches it
+    tets = TetMesh(np.vstack([above, below]), np.array([[0, 1, 2, 3], [4, 5, 6, 7]]))
+    upper, lower = _lip_vertices(tets, 0.0125)
+    assert set(upper) <= {0, 1, 2, 3} and set(lower) <= {4, 5, 6, 7}
+    with pytest.raises(HeadError, match="above and below the mouth"):
+        _lip_vertices(TetMesh(above, np.array([[0, 1, 2, 3]])), 0.0125)

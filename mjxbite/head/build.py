@@ -105,17 +105,22 @@ def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
 
 
 def _lip_vertices(tets: TetMesh, mouth_half_width_m: float) -> tuple[list[int], list[int]]:
-    """The three boundary vertices nearest the mouth centre above and below it (for lip-gap checks)."""
+    """The three boundary vertices nearest the mouth centre above and below it (for lip-gap checks).
+
+    A coarse mesh may have no vertex right at the lips: the search window widens (deeper, wider) until
+    both sides have one, and only a mesh with nothing in front of the face at all is an error.
+    """
     v = tets.vertices
     bnd = tets.boundary_vertices()
-    front = bnd[(v[bnd, 0] > -0.03) & (np.abs(v[bnd, 1]) < mouth_half_width_m)]
-    upper = front[v[front, 2] > 0]
-    lower = front[v[front, 2] < 0]
-    if len(upper) == 0 or len(lower) == 0:
-        raise HeadError("no surface vertices above and below the mouth: is the mouth landmark at the lips?")
-    upper = upper[np.argsort(v[upper, 2])][:3]
-    lower = lower[np.argsort(-v[lower, 2])][:3]
-    return [int(i) for i in upper], [int(i) for i in lower]
+    for scale in (1.0, 1.5, 2.0, 3.0):
+        front = bnd[(v[bnd, 0] > -0.03 * scale) & (np.abs(v[bnd, 1]) < mouth_half_width_m * scale)]
+        upper = front[v[front, 2] > 0]
+        lower = front[v[front, 2] < 0]
+        if len(upper) and len(lower):
+            upper = upper[np.argsort(v[upper, 2])][:3]
+            lower = lower[np.argsort(-v[lower, 2])][:3]
+            return [int(i) for i in upper], [int(i) for i in lower]
+    raise HeadError("no surface vertices above and below the mouth: is the mouth landmark at the lips?")
 
 
 def build_head(
