@@ -156,7 +156,9 @@ def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, ship
     info = load_head(tmp_path / "default").info
     assert abs(info["nvertex"] - shipped.info["nvertex"]) <= VERTEX_TOLERANCE * 342
     assert info["source_sha256"] == shipped.info["source_sha256"]  # the same procedural surface
-    assert abs(info["ntendon"] - shipped.info["ntendon"]) <= 0.25 * shipped.info["ntendon"]
+    # The tendon count follows fTetWild's mesh: rebuilds of the default gave 179 (shipped), 204, 206, 210
+    # and 227 tendons, i.e. up to 27% above the shipped head; 25% made this test flaky.
+    assert abs(info["ntendon"] - shipped.info["ntendon"]) <= 0.35 * shipped.info["ntendon"]
     assert info["ntet"] > 0 and np.isclose(info["cavity_depth_mm"], shipped.info["cavity_depth_mm"])
 
 
