@@ -96,7 +96,8 @@ ENGINE_NAMES: tuple[str, ...] = ("auto", "cpu", "mjx", "warp")
 #: Scene tiers: spoon as a mocap body, spoon on the simulated arm, or a rigid (non-soft) head.
 SCENE_TIERS: tuple[str, ...] = ("mocap", "arm", "rigid")
 SOLVERS: tuple[str, ...] = ("CG", "Newton")
-INTEGRATORS: tuple[str, ...] = ("discrete", "Euler", "implicitfast")
+#: "auto": discrete for a soft head (flex elasticity needs it), implicitfast for the rigid tier.
+INTEGRATORS: tuple[str, ...] = ("auto", "discrete", "Euler", "implicitfast")
 
 
 def _mujoco4_material(young: float, poisson: float) -> tuple[float, float]:
@@ -315,7 +316,7 @@ class SceneConfig:
     solver: str = _f("CG", choices=SOLVERS)  # Newton gave NaN with elastic flex on MuJoCo Warp 4.0.0
     iterations: int = _f(50, lo=1)
     tolerance: float = _f(1e-8, lo=0.0, hi=1.0, hi_open=True)
-    integrator: str = _f("discrete", choices=INTEGRATORS)
+    integrator: str = _f("auto", choices=INTEGRATORS)
     gravity: bool = _f(True)
     contact_slots: int = _f(32, lo=1, hi=4096)  # per-step contact readout slots of the contact sensor
 

@@ -79,7 +79,7 @@ class SceneOptions:
 
     tier: str = "mocap"
     timestep_s: float = 1e-3
-    integrator: str = "discrete"
+    integrator: str = "auto"  # discrete for a soft head (flex), implicitfast for the rigid tier
     solver: str = "CG"
     iterations: int = 50
     tolerance: float = 1e-8
@@ -220,14 +220,19 @@ def _set_options(spec: mujoco.MjSpec, options: SceneOptions, has_flex: bool) -> 
         "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
     }
     solvers = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON}
-    if options.integrator not in integrators:
-        raise SceneError(f"integrator {options.integrator!r}: choose one of {sorted(integrators)}")
+    name = options.integrator
+    if name == "auto":
+        # Elastic flex needs discrete (implicit in velocity) in MuJoCo 4; a scene without flex takes
+        # implicitfast, which every engine (MJX too) runs and which damps the servos implicitly.
+        name = "discrete" if has_flex else "implicitfast"
+    if name not in integrators:
+        raise SceneError(f"integrator {name!r}: choose one of {sorted(integrators)} or 'auto'")
     if options.solver not in solvers:
         raise SceneError(f"solver {options.solver!r}: choose one of {sorted(solvers)}")
-    if has_flex and options.integrator == "implicitfast":
+    if has_flex and name == "implicitfast":
         raise SceneError("MuJoCo 4 does not integrate flex elasticity implicitly: use 'discrete' or 'Euler'")
     spec.option.timestep = options.timestep_s
-    spec.option.integrator = integrators[options.integrator]
+    spec.option.integrator = integrators[name]
     spec.option.solver = solvers[options.solver]
     spec.option.iterations = options.iterations
     spec.option.tolerance = options.tolerance
