@@ -3,8 +3,16 @@
 One ``put_model`` per scene; the per-step inputs of every world (ctrl, spoon mocap pose) live on the device
 as (T, nworld, ...) arrays and a step counter on the device indexes them, so one captured CUDA graph
 (inputs -> ``mjw.step`` -> record sensordata -> counter + 1) is replayed T times with no host round trip
-per step. Sensordata is recorded into a device ring of ``chunk_steps`` steps and copied to the host once
-per chunk, where :mod:`mjxbite.metrics` reduces it exactly as for every other engine.
+per step. Sensordata is recorded into a device ring of two halves of ``chunk_steps`` steps: while the
+GPU fills one half, the other is copied asynchronously into pinned host memory and reduced there by
+:mod:`mjxbite.metrics`, exactly as for every other engine, so the host's work stays off the GPU's
+critical path.
+
+Kernel compilation: Warp compiles one module at a time, when a kernel is first launched, and MuJoCo Warp
+makes many kernels per model (420 s for the soft head on an H100, one module after another). Before the
+first step the engine walks one step with launches recorded but not run, then compiles every module
+that step needs in parallel (``precompile_workers`` threads); the cache (``~/.cache/warp``) makes later
+runs load in seconds.
 
 Solver and integrator: use ``discrete`` + CG. On MuJoCo Warp 4.0.0 elastic flex gave NaN from the first
 step with Newton, and by step 100 with Euler, where C MuJoCo stayed finite (``docs/equivalence.md``).
@@ -14,7 +22,10 @@ overflows them is labelled OVERFLOW (overflow can silently turn into NaN otherwi
 
 from __future__ import annotations
 
+import os
+import sys
 import time
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -53,17 +64,59 @@ def _buffer_overflows(kind):
     return mask
 
 
+def precompile(step: Callable[[], None], device, workers: int) -> int:
+    """Compile, in parallel, every Warp module that ``step()`` launches; returns how many there were.
+
+    ``step`` is run once with ``wp.launch``/``wp.launch_tiled`` replaced by a recorder (so kernels are
+    created, as MuJoCo Warp does lazily per model, but nothing runs) and each graph-conditional body
+    entered once. Whatever the walk misses is compiled on first launch as usual: this only saves time.
+    """
+    import warp as wp
+
+    modules: dict[int, object] = {}
+
+    def record(*args, **kwargs) -> None:
+        kernel = args[0] if args else kwargs["kernel"]
+        modules[id(kernel.module)] = kernel.module
+
+    def body_once(condition, while_body, stream=None, **kwargs) -> None:
+        if callable(while_body):
+            while_body(**kwargs)
+
+    def both_branches(condition, on_true=None, on_false=None, stream=None, **kwargs) -> None:
+        for branch in (on_true, on_false):
+            if callable(branch):
+                branch(**kwargs)
+
+    names = ("launch", "launch_tiled", "capture_while", "capture_if")
+    saved = {name: getattr(wp, name) for name in names}
+    for name, fake in zip(names, (record, record, body_once, both_branches), strict=True):
+        setattr(wp, name, fake)
+    try:
+        step()
+    finally:
+        for name, real in saved.items():
+            setattr(wp, name, real)
+    wp.force_load(device=device, modules=list(modules.values()), max_workers=workers)
+    return len(modules)
+
+
 class WarpEngine(Engine):
     """MuJoCo Warp over the batch; CUDA graph capture on a GPU."""
 
     name = "warp"
 
     def __init__(
-        self, device: str | None = None, chunk_steps: int = 250, contact_margin: float = 4.0
+        self,
+        device: str | None = None,
+        chunk_steps: int = 250,
+        contact_margin: float = 4.0,
+        precompile_workers: int | None = None,
     ) -> None:
         self.device_name = device
         self.chunk_steps = chunk_steps
         self.contact_margin = contact_margin
+        self.precompile_workers = precompile_workers or min(os.cpu_count() or 1, 16)
 
     @classmethod
     def unsupported(cls, scene: Scene) -> str | None:
@@ -80,6 +133,7 @@ class WarpEngine(Engine):
         import warp as wp
 
         wp.config.quiet = True
+        wp.config.log_level = max(wp.config.log_level, wp.LOG_WARNING)  # no line per module load
         device = wp.get_device(self.device_name)
         model = scene.model
         controls = controls_for(scene, plan)
@@ -116,7 +170,7 @@ class WarpEngine(Engine):
             step = wp.zeros(1, dtype=int)
             ctrl_all = wp.array(np.ascontiguousarray(controls.ctrl.transpose(1, 0, 2)), dtype=float)
             chunk = min(self.chunk_steps, nstep)
-            ring = wp.zeros((chunk, nworld, model.nsensordata), dtype=float)
+            ring = wp.zeros((2 * chunk, nworld, model.nsensordata), dtype=float)
             has_mocap = scene.mocap_id is not None
             if has_mocap:
                 pos_all = wp.array(np.ascontiguousarray(controls.mocap_pos.transpose(1, 0, 2)), dtype=wp.vec3)
@@ -135,13 +189,25 @@ class WarpEngine(Engine):
                         inputs=[step, scene.mocap_id, pos_all, quat_all, d.mocap_pos, d.mocap_quat],
                     )
                 mjw.step(m, d)
-                wp.launch(record, dim=(nworld, model.nsensordata), inputs=[step, chunk, d.sensordata, ring])
+                wp.launch(
+                    record, dim=(nworld, model.nsensordata), inputs=[step, 2 * chunk, d.sensordata, ring]
+                )
                 wp.launch(advance, dim=1, inputs=[step])
 
+            # The walk's copies and fills (which do run) leave its data inconsistent: use it for nothing else.
+            t_load = time.perf_counter()
+            nmodule = precompile(lambda: one_step(fresh_data()), device, self.precompile_workers)
+            print(
+                f"MuJoCo Warp: {nmodule} kernel modules loaded on {device.alias} in "
+                f"{time.perf_counter() - t_load:.0f} s ({self.precompile_workers} threads; compiled once "
+                "per machine, then cached)",
+                file=sys.stderr,
+                flush=True,
+            )
             graph = None
             if device.is_cuda:
-                # The first step compiles every kernel: take it on scratch data, then capture the graph
-                # on the data the run uses (a graph is bound to the arrays it was captured on).
+                # The first real step loads whatever the walk missed: take it on scratch data, then
+                # capture the graph on the data the run uses (a graph is bound to its arrays).
                 one_step(fresh_data())
                 wp.synchronize()
                 step.zero_()
@@ -153,18 +219,18 @@ class WarpEngine(Engine):
                 d = fresh_data()
             compile_s = time.perf_counter() - t_compile
 
+            pinned = device.is_cuda
+            host = [wp.empty((chunk, nworld, model.nsensordata), dtype=float, device="cpu", pinned=pinned)]
+            host.append(wp.empty_like(host[0], device="cpu", pinned=pinned))
+            overflow_host = [wp.empty(nworld, dtype=int, device="cpu", pinned=pinned) for _ in range(2)]
             buffer = TraceBuffer(scene, plan)
-            t_run = time.perf_counter()
-            for start in range(0, nstep, chunk):
-                stop = min(start + chunk, nstep)
-                for _ in range(start, stop):
-                    if graph is not None:
-                        wp.capture_launch(graph)
-                    else:
-                        one_step(d)
-                readout = ring.numpy()[: stop - start].transpose(1, 0, 2).astype(np.float64)
+
+            def reduce(half: int, start: int, stop: int, event) -> None:
+                if event is not None:
+                    wp.synchronize_event(event)
+                readout = host[half].numpy()[: stop - start].transpose(1, 0, 2).astype(np.float64)
                 buffer.add(slice(None), start, readout)
-                overflow = d.overflow.numpy() & int(buffers)
+                overflow = overflow_host[half].numpy() & int(buffers)
                 for world in np.flatnonzero(overflow):
                     buffer.fail(
                         int(world),
@@ -174,5 +240,24 @@ class WarpEngine(Engine):
                     )
                 if progress:
                     progress((stop - start) * nworld)
+
+            t_run = time.perf_counter()
+            pending = None
+            for k, start in enumerate(range(0, nstep, chunk)):
+                stop, half = min(start + chunk, nstep), k % 2
+                for _ in range(start, stop):
+                    if graph is not None:
+                        wp.capture_launch(graph)
+                    else:
+                        one_step(d)
+                # Queued behind this chunk's steps; the host meanwhile reduces the previous chunk.
+                wp.copy(host[half], ring[half * chunk : (half + 1) * chunk])
+                wp.copy(overflow_host[half], d.overflow)
+                event = wp.record_event() if device.is_cuda else None
+                if pending is not None:
+                    reduce(*pending)
+                pending = (half, start, stop, event)
+            if pending is not None:
+                reduce(*pending)
             run_s = time.perf_counter() - t_run
         return buffer.result(compile_s=compile_s, run_s=run_s, device=f"warp:{device.alias} ({device.name})")

@@ -32,12 +32,12 @@ def apply_mocap(
 @wp.kernel
 def record(
     step: wp.array(dtype=int),
-    chunk: int,
+    ring_len: int,
     sensordata: wp.array2d(dtype=float),
     ring: wp.array3d(dtype=float),
 ):
     world, i = wp.tid()
-    ring[step[0] % chunk, world, i] = sensordata[world, i]
+    ring[step[0] % ring_len, world, i] = sensordata[world, i]
 
 
 @wp.kernel
