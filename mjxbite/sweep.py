@@ -41,7 +41,15 @@ from typing import Any
 import numpy as np
 
 from mjxbite import __version__
-from mjxbite.config import SweepConfig, config_to_toml, default_config, expand_variants, load_config
+from mjxbite.config import (
+    SweepConfig,
+    config_to_toml,
+    default_config,
+    expand_variants,
+    load_config,
+    parse_override,
+    with_overrides,
+)
 from mjxbite.schema import PARAMETER_NAMES
 
 __all__ = [
@@ -130,6 +138,7 @@ class BatchOutcome:
     messages: list[str]
     device: str = ""
     run_s: float = 0.0
+    compile_s: float = 0.0
 
     def write_to(self, store: Any) -> None:
         store.write_batch(
@@ -170,6 +179,7 @@ def simulate_points(
         messages=[str(m) for m in result.messages],
         device=result.device,
         run_s=result.run_s,
+        compile_s=result.compile_s,
     )
 
 
@@ -271,6 +281,9 @@ class SweepSummary:
     wall_s: float
     sim_s: float  # time spent in engine batches (world-steps / sim_s = world-steps/s)
     world_steps: int
+    #: Of sim_s, the engine's kernel compile/load and its stepping (local batches; 0 under Ray).
+    engine_compile_s: float = 0.0
+    engine_run_s: float = 0.0
     counts_by_status: dict[str, int] = field(default_factory=dict)
     best_by_total: dict[str, Any] | None = None
     best_by_peak: dict[str, Any] | None = None
@@ -495,6 +508,7 @@ def run_sweep(
             echo(f"resuming {out}: {n_done0}/{n_total} done, {len(pending)} to run")
         bar = _Progress(len(pending) * nstep, len(pending), n_done0, n_total, cfg.name, progress)
         sim_s = 0.0
+        engine_s = [0.0, 0.0]  # compile, run
         t_sim = time.perf_counter()
         try:
             if use_ray:
@@ -505,6 +519,8 @@ def run_sweep(
                     outcome = simulate_points(cfg, scene, eng, points[idx], indices=idx, nstep=nstep,
                                               progress=bar.steps)  # fmt: skip
                     outcome.write_to(writer)
+                    engine_s[0] += outcome.compile_s
+                    engine_s[1] += outcome.run_s
                     bar.trajectories(len(idx))
         finally:
             sim_s = time.perf_counter() - t_sim
@@ -512,7 +528,7 @@ def run_sweep(
         writer.finalize({"wall_time_s": round(time.perf_counter() - t_start, 3)})
     return _finish(
         out, report_dir, n_total, len(pending), n_done0, nstep, eng.name, reason, t_start, sim_s,
-        len(pending) * nstep, echo,
+        len(pending) * nstep, echo, engine_s,
     )  # fmt: skip
 
 
@@ -529,6 +545,7 @@ def _finish(
     sim_s: float,
     world_steps: int,
     echo: Callable[[str], None],
+    engine_s: tuple[float, float] | list[float] = (0.0, 0.0),
 ) -> SweepSummary:
     from mjxbite import store as store_mod
 
@@ -546,6 +563,8 @@ def _finish(
         wall_s=0.0,
         sim_s=sim_s,
         world_steps=world_steps,
+        engine_compile_s=engine_s[0],
+        engine_run_s=engine_s[1],
         counts_by_status=counts,
         best_by_total=_best(frame, "total_force_n"),
         best_by_peak=_best(frame, "peak_force_n"),
@@ -565,6 +584,11 @@ def _finish(
             f"ran {n_run} trajectories x {nstep} steps on engine {engine} in {sim_s:.1f} s "
             f"({summary.steps_per_s:,.0f} world-steps/s)"
         )
+        if summary.engine_compile_s > 0:
+            echo(
+                f"  of which kernel compile/load {summary.engine_compile_s:.1f} s, stepping "
+                f"{summary.engine_run_s:.1f} s ({world_steps / summary.engine_run_s:,.0f} world-steps/s)"
+            )
     echo(f"best by total: {_best_text(summary.best_by_total)}")
     echo(f"best by peak:  {_best_text(summary.best_by_peak)}")
     unstable = {k: v for k, v in counts.items() if k not in ("ok", "pending")}
@@ -682,6 +706,13 @@ def _parser() -> argparse.ArgumentParser:
         "--engine", choices=("auto", "cpu", "mjx", "warp"), help="default: the config's run.engine"
     )
     p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a config key, e.g. --set scene.iterations=25 (repeatable; TOML values)",
+    )
     p.add_argument("--batch", type=int, metavar="N", help="trajectories per batch (0 = all; default: config)")
     p.add_argument("--workers", type=int, metavar="N", help="CPU threads, or Ray CPU actors (0 = all cores)")
     mode = p.add_mutually_exclusive_group()
@@ -708,6 +739,8 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         cfg = load_config(args.config) if args.config is not None else default_config()
+        if args.set:
+            cfg = with_overrides(cfg, dict(parse_override(text) for text in args.set))
         configs = expand_variants(cfg)
         for sub in configs:
             out = args.out

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from mjxbite import store
-from mjxbite.config import config_to_toml, load_config
+from mjxbite.config import config_to_toml, load_config, parse_config
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, TRACE_FIELDS
 from mjxbite.sweep import main, run_sweep
 
@@ -190,6 +190,19 @@ def test_bad_config_is_one_line_exit_2(tmp_path, capsys, extra, needle):
     assert main([str(cfg), "--out", str(out), "--no-progress"]) == 2
     assert needle in _error_line(capsys)
     assert not out.exists()
+
+
+def test_set_overrides_a_config_key_and_names_a_typo(tmp_path, capsys):
+    cfg = tmp_path / "one.toml"
+    cfg.write_text(tiny_text([(90, 70, 90, 10)], name="one"))
+    bad = tmp_path / "bad.h5"
+    assert main([str(cfg), "--set", "scene.iteratons=30", "--out", str(bad), "--no-progress"]) == 2
+    assert "unknown key 'scene.iteratons'" in _error_line(capsys) and not bad.exists()
+    out = tmp_path / "one.h5"
+    args = ["--set", "scene.iterations=30", "--set", "scene.tolerance=1e-6", "--no-report", "--no-progress"]
+    assert main([str(cfg), "--out", str(out), *args]) == 0
+    stored = parse_config(store.load_attrs(out)["config_text"])
+    assert (stored.scene.iterations, stored.scene.tolerance) == (30, 1e-6)
 
 
 def test_depth_past_the_cavity_is_an_input_error_before_writing(tmp_path, capsys):
