@@ -6,8 +6,10 @@
 Every engine runs the same trajectories (the paper's full-factorial grid, cycled to the batch size),
 the first ``--steps`` steps of each (from t = 0, so the head settles, the spoon approaches and enters,
 and the jaw starts to close). C MuJoCo runs with one thread and with every core on a small batch; the
-ratios printed are measured in the same run. Accuracy: peak and total force of the first
-``--reference`` trajectories against C MuJoCo float64 on the same window. Kernel compile time is
+ratios printed are measured in the same run, at the same solver iteration cap. Accuracy: the paper's
+peak and total of f_t, and the summed-force peak and impulse, of the first ``--reference`` trajectories
+against C MuJoCo float64 at ``--reference-solver`` on the same window, so ``--solver 50:1e-8,25:1e-8``
+prints the speed each solver budget (iterations:tolerance) buys and the accuracy it costs. Kernel compile time is
 reported apart from run time. Results also go to ``--out`` as JSON.
 """
 
@@ -38,9 +40,58 @@ def _metrics(result, plan: TrajectoryBatch, scene) -> dict[str, np.ndarray]:
     return trajectory_metrics(result.traces, plan.dt, plan.bite_check_step, tol)
 
 
+#: What users read, compared against the C MuJoCo float64 reference: the paper's per-contact mean f_t
+#: (peak and total) and the summed normal force, which does not depend on how many contact points an
+#: engine makes for the same touch (docs/equivalence.md).
+ACCURACY_METRICS = {
+    "peak": "peak_force_n",
+    "total": "total_force_n",
+    "peak_summed": "peak_summed_force_n",
+    "impulse_summed": "summed_impulse_n_s",
+}
+
+
 def _rel(a: np.ndarray, b: np.ndarray) -> float:
-    scale = np.maximum(np.abs(b), 1e-9)
+    """Largest relative error over the checked trajectories (against a floor of 1 mN for no contact)."""
+    scale = np.maximum(np.abs(b), 1e-3)
     return float(np.max(np.abs(a - b) / scale))
+
+
+def _solver_settings(text: str) -> list[tuple[int, float]]:
+    """``"50:1e-8,20:1e-6"`` -> [(50, 1e-8), (20, 1e-6)]: solver iteration cap and tolerance pairs."""
+    pairs = []
+    for item in text.split(","):
+        iterations, _, tolerance = item.partition(":")
+        pairs.append((int(iterations), float(tolerance or 1e-8)))
+    return pairs
+
+
+def _scene(args: argparse.Namespace, tier: str, solver: tuple[int, float]):
+    overrides = {
+        **FAST_TIMING,
+        "scene.tier": tier,
+        "scene.timestep_s": args.dt,
+        "scene.iterations": solver[0],
+        "scene.tolerance": solver[1],
+    }
+    cfg = with_overrides(load_config(args.config), overrides)
+    return cfg, scene_from_config(cfg)
+
+
+def _row(tier, engine, batch, plan, res, **extra) -> dict:
+    ws = batch * plan.nstep / res.run_s
+    return {
+        "tier": tier,
+        "engine": engine,
+        "batch": batch,
+        "steps": plan.nstep,
+        "compile_s": res.compile_s,
+        "run_s": res.run_s,
+        "world_steps_per_s": ws,
+        "trajectories_per_s": batch / res.run_s,
+        "device": res.device,
+        **extra,
+    }
 
 
 def run(args: argparse.Namespace) -> dict:
@@ -51,88 +102,82 @@ def run(args: argparse.Namespace) -> dict:
         "args": vars(args),
         "rows": [],
     }
+    cores = os.cpu_count() or 1
+    points = load_config("sweeps/full_factorial.toml").points()
     for tier in args.tier:
-        overrides = {
-            **FAST_TIMING,
-            "scene.tier": tier,
-            "scene.timestep_s": args.dt,
-            "scene.iterations": args.iterations,
-        }
-        if tier == "rigid":
-            overrides["scene.integrator"] = "implicitfast"
-        cfg = with_overrides(load_config(args.config), overrides)
-        scene = scene_from_config(cfg)
-        points = load_config("sweeps/full_factorial.toml").points()
+        # The reference: C MuJoCo float64 at the reference solver budget, whatever the setting under test.
+        cfg, ref_scene = _scene(args, tier, args.reference_solver)
         full = plan_batch(
-            points, cfg.timing.to_timing(), args.dt, max_insertion_depth_mm=scene.head_info["cavity_depth_mm"]
+            points,
+            cfg.timing.to_timing(),
+            args.dt,
+            max_insertion_depth_mm=ref_scene.head_info["cavity_depth_mm"],
         )
-        ref_rows = np.arange(args.reference)
-        ref_plan = full.select(ref_rows, args.steps)
-        reference = make_engine("cpu", workers=0).run(scene, ref_plan)
-        ref_metrics = _metrics(reference, ref_plan, scene)
-
-        cores = os.cpu_count() or 1
-        baseline = {}
-        for threads in sorted({1, cores}):
-            # One trajectory per thread: C MuJoCo's rate per thread does not depend on the batch.
-            cpu_batch = args.cpu_batch or threads
-            plan = full.select(np.arange(cpu_batch) % len(points), args.steps)
-            res = make_engine("cpu", workers=threads).run(scene, plan)
-            ws = cpu_batch * plan.nstep / res.run_s
-            baseline[threads] = ws
-            results["rows"].append(
-                {
-                    "tier": tier,
-                    "engine": f"cpu x{threads}",
-                    "batch": cpu_batch,
-                    "steps": plan.nstep,
-                    "compile_s": 0.0,
-                    "run_s": res.run_s,
-                    "world_steps_per_s": ws,
-                    "trajectories_per_s": cpu_batch / res.run_s,
-                    "device": res.device,
-                }
-            )
-            print(f"{tier:6s} cpu x{threads:<3d} batch {cpu_batch:5d}: {ws:12,.0f} world-steps/s", flush=True)
-        for engine_name in args.engines:
-            if engine_name == "cpu":
-                continue
-            for batch in args.batch_sizes:
-                rows = np.arange(batch) % len(points)
-                plan = full.select(rows, args.steps)
+        ref_plan = full.select(np.arange(args.reference), args.steps)
+        ref_metrics = _metrics(make_engine("cpu", workers=0).run(ref_scene, ref_plan), ref_plan, ref_scene)
+        for solver in args.solver:
+            _, scene = _scene(args, tier, solver)
+            setting = f"{solver[0]}:{solver[1]:g}"
+            baseline = {}
+            for threads in sorted({1, cores}):
+                # One trajectory per thread: C MuJoCo's rate per thread does not depend on the batch.
+                cpu_batch = args.cpu_batch or threads
+                plan = full.select(np.arange(cpu_batch) % len(points), args.steps)
+                res = make_engine("cpu", workers=threads).run(scene, plan)
+                row = _row(
+                    tier, f"cpu x{threads}", cpu_batch, plan, res, iterations=solver[0], tolerance=solver[1]
+                )
+                baseline[threads] = row["world_steps_per_s"]
+                results["rows"].append(row)
+                print(
+                    f"{tier:6s} {setting:>8s} cpu x{threads:<3d} batch {cpu_batch:5d}: "
+                    f"{row['world_steps_per_s']:12,.0f} world-steps/s",
+                    flush=True,
+                )
+            for engine_name in args.engines:
+                if engine_name == "cpu":
+                    continue
                 engine = make_engine(engine_name)
                 why = engine.unsupported(scene)
                 if why:
                     print(f"{tier:6s} {engine_name}: skipped ({why})")
-                    break
-                res = engine.run(scene, plan)
-                ws = batch * plan.nstep / res.run_s
-                met = _metrics(res, plan, scene)
-                k = min(args.reference, batch)
-                row = {
-                    "tier": tier,
-                    "engine": engine_name,
-                    "batch": batch,
-                    "steps": plan.nstep,
-                    "compile_s": res.compile_s,
-                    "run_s": res.run_s,
-                    "world_steps_per_s": ws,
-                    "trajectories_per_s": batch / res.run_s,
-                    "device": res.device,
-                    "vs_cpu_1_thread": ws / baseline[1],
-                    "vs_cpu_all_cores": ws / baseline[cores],
-                    "peak_rel_err": _rel(met["peak_force_n"][:k], ref_metrics["peak_force_n"][:k]),
-                    "total_rel_err": _rel(met["total_force_n"][:k], ref_metrics["total_force_n"][:k]),
-                    "status_ok": int(np.sum(res.status == 1)),
-                }
-                results["rows"].append(row)
-                print(
-                    f"{tier:6s} {engine_name:5s} batch {batch:5d}: {ws:12,.0f} world-steps/s "
-                    f"({row['vs_cpu_all_cores']:.1f}x all-core C, {row['vs_cpu_1_thread']:.0f}x 1 thread), "
-                    f"compile {res.compile_s:.1f} s, run {res.run_s:.1f} s, peak err {row['peak_rel_err']:.3f}, "
-                    f"total err {row['total_rel_err']:.3f}, ok {row['status_ok']}/{batch}",
-                    flush=True,
-                )
+                    continue
+                for batch in args.batch_sizes:
+                    plan = full.select(np.arange(batch) % len(points), args.steps)
+                    res = engine.run(scene, plan)
+                    if res.run_s == 0.0:  # the engine refused the model (e.g. C MuJoCo warns at t = 0)
+                        print(f"{tier:6s} {setting:>8s} {engine_name}: not run ({res.messages[0]})")
+                        break
+                    met = _metrics(res, plan, scene)
+                    k = min(args.reference, batch)
+                    errors = {
+                        f"{label}_rel_err": _rel(met[name][:k], ref_metrics[name][:k])
+                        for label, name in ACCURACY_METRICS.items()
+                    }
+                    row = _row(
+                        tier,
+                        engine_name,
+                        batch,
+                        plan,
+                        res,
+                        iterations=solver[0],
+                        tolerance=solver[1],
+                        **errors,
+                    )
+                    row["vs_cpu_1_thread"] = row["world_steps_per_s"] / baseline[1]
+                    row["vs_cpu_all_cores"] = row["world_steps_per_s"] / baseline[cores]
+                    row["status_ok"] = int(np.sum(res.status == 1))
+                    results["rows"].append(row)
+                    print(
+                        f"{tier:6s} {setting:>8s} {engine_name:5s} batch {batch:5d}: "
+                        f"{row['world_steps_per_s']:12,.0f} world-steps/s "
+                        f"({row['vs_cpu_all_cores']:.1f}x all-core C, {row['vs_cpu_1_thread']:.0f}x 1 thread), "
+                        f"compile {res.compile_s:.1f} s, run {res.run_s:.1f} s, err peak/total "
+                        f"{errors['peak_rel_err']:.3f}/{errors['total_rel_err']:.3f}, summed "
+                        f"{errors['peak_summed_rel_err']:.3f}/{errors['impulse_summed_rel_err']:.3f}, "
+                        f"ok {row['status_ok']}/{batch}",
+                        flush=True,
+                    )
     return results
 
 
@@ -150,7 +195,14 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--steps", type=int, default=1500)
     parser.add_argument("--dt", type=float, default=1e-3)
-    parser.add_argument("--iterations", type=int, default=50)
+    parser.add_argument(
+        "--solver",
+        default="50:1e-8",
+        type=_solver_settings,
+        help="solver ITERATIONS:TOLERANCE settings to time, comma-separated; accuracy is always "
+        "measured against --reference-solver",
+    )
+    parser.add_argument("--reference-solver", default="50:1e-8", type=lambda s: _solver_settings(s)[0])
     parser.add_argument(
         "--reference", type=int, default=4, help="trajectories checked against C MuJoCo float64"
     )

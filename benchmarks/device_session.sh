@@ -6,6 +6,10 @@
 #   bash benchmarks/device_session.sh stash            # calls 1 and 2: copy the carried pieces
 #   bash benchmarks/device_session.sh install smoke bench   # call 3: assemble, install, measure
 #   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
+#   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
+#
+# cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
+# on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
 #
 # Every step logs to $OUT (the device tool brings that folder back).
 set -u
@@ -25,20 +29,39 @@ for step in "$@"; do
         && python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site ./*.whl) 2>&1 | tail -3
       nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUT/gpu.txt"
       python3 -c "import mujoco, mujoco_warp, warp, jax; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'jax', jax.__version__, jax.devices())" 2>&1 | tail -2 ;;
+    cache-in)
+      if ls .wcache/wcache.part* >/dev/null 2>&1; then
+        mkdir -p ~/.cache && cat .wcache/wcache.part* | tar -C ~/.cache -xzf - && du -sh ~/.cache/warp
+      fi ;;
+    cache-out)
+      tar -C ~/.cache -czf - warp | split -b 15m -d - "$OUT/wcache.part" && ls -la "$OUT" | grep wcache ;;
     smoke)
       python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 2 --steps 300 --reference 2 \
         --cpu-batch 2 --out "$OUT/smoke.json" 2>&1 | grep -v "^Module" | tee "$OUT/smoke.log" | tail -4 ;;
     bench)
-      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 1,64,600,2048 --steps 1500 \
-        --reference 4 --out "$OUT/bench_soft.json" 2>&1 | grep -v "^Module" | tee "$OUT/bench_soft.log" | tail -8 ;;
+      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 64,600,2048 --steps 1500 \
+        --solver 50:1e-8,25:1e-8,20:1e-6 --reference 4 --out "$OUT/bench_soft.json" 2>&1 \
+        | tee "$OUT/bench_soft.log" | grep -E "world-steps|not run|wrote" ;;
     bench-rigid)
       python3 benchmarks/bench_batch.py --tier rigid --engines mjx,warp --batch-sizes 64,1024,4096 --steps 1500 \
-        --reference 4 --out "$OUT/bench_rigid.json" 2>&1 | grep -v "^Module" | tee "$OUT/bench_rigid.log" | tail -8 ;;
+        --reference 4 --out "$OUT/bench_rigid.json" 2>&1 | tee "$OUT/bench_rigid.log" \
+        | grep -E "world-steps|not run|skipped|wrote" ;;
     full)
+      # The results file (hundreds of MB of traces) stays on the machine; its layout, table and report
+      # summary come back.
       /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
-        --out "$OUT/full_factorial.h5" --no-report --no-progress 2>&1 | grep -v "^Module" | tee "$OUT/full.log" | tail -25 ;;
+        --out /tmp/full_factorial.h5 --force --no-progress --report /tmp/report 2>&1 | tee "$OUT/full.log" | tail -25
+      python3 benchmarks/store_layout.py /tmp/full_factorial.h5 --csv "$OUT/full_metrics.csv" > "$OUT/full_layout.txt"
+      tail -1 "$OUT/full_layout.txt"; ls -la /tmp/full_factorial.h5
+      cp /tmp/report/index.md "$OUT/report_index.md" 2>/dev/null
+      cp /tmp/report/force_over_time.png "$OUT/" 2>/dev/null ;;
+    full-25)
+      /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
+        --set scene.iterations=25 --out /tmp/full_factorial_cg25.h5 --force --no-progress --no-report 2>&1 \
+        | tee "$OUT/full25.log" | tail -12
+      python3 benchmarks/store_layout.py /tmp/full_factorial_cg25.h5 --csv "$OUT/full25_metrics.csv" | tail -1 ;;
     equiv)
-      python3 -m pytest -q -m gpu tests/ 2>&1 | tail -15 | tee "$OUT/equiv_gpu.log" ;;
+      python3 -m pytest -q -m gpu -p no:cacheprovider tests/ 2>&1 | tee "$OUT/equiv_gpu.log" | tail -15 ;;
     *)
       echo "unknown step $step" ;;
   esac
