@@ -127,11 +127,16 @@ def run(args: argparse.Namespace) -> dict:
                 row = _row(
                     tier, f"cpu x{threads}", cpu_batch, plan, res, iterations=solver[0], tolerance=solver[1]
                 )
-                baseline[threads] = row["world_steps_per_s"]
+                row["status_ok"] = int(np.sum(res.status == 1))
+                # A trajectory that stops at a MuJoCo warning (e.g. the discrete integrator's M+K solve
+                # running out of iterations) steps less: its rate is no baseline.
+                valid = row["status_ok"] == cpu_batch
+                baseline[threads] = row["world_steps_per_s"] if valid else float("nan")
                 results["rows"].append(row)
+                note = "" if valid else f"  (NOT A BASELINE: {res.messages[int(np.argmin(res.status == 1))]})"
                 print(
                     f"{tier:6s} {setting:>8s} cpu x{threads:<3d} batch {cpu_batch:5d}: "
-                    f"{row['world_steps_per_s']:12,.0f} world-steps/s",
+                    f"{row['world_steps_per_s']:12,.0f} world-steps/s{note}",
                     flush=True,
                 )
             for engine_name in args.engines:
