@@ -14,10 +14,41 @@ import numpy as np
 
 from mjxbite.schema import METRIC_NAMES, TRACE_FIELDS, Phase
 
-__all__ = ["ReadoutLayout", "SLOT_WIDTH", "step_traces", "trajectory_metrics"]
+__all__ = [
+    "REDUCED",
+    "REDUCED_COLUMNS",
+    "ReadoutLayout",
+    "SLOT_WIDTH",
+    "reduce_readout",
+    "step_traces",
+    "trajectory_metrics",
+]
 
 #: Values per contact slot: found (1), force in the contact frame (3, normal first), dist (1), pos (3).
 SLOT_WIDTH = 8
+
+#: The per-step record every engine reduces its sensordata to, before traces and fault checks. It is
+#: ~17x smaller than the sensordata (32 contact slots): MuJoCo Warp computes it on the device
+#: (``mjxbite.engines.warp_kernels.reduce_readout``, held to this function by a parity test) and copies
+#: only it back; the other engines call :func:`reduce_readout`.
+REDUCED_COLUMNS: tuple[str, ...] = (
+    "force_mean_n",  # f_t: mean normal force over the used contact slots (0 without contact)
+    "force_sum_n",
+    "contact_count",  # all matched contacts, also those beyond the slots
+    "max_contact_force_n",
+    "net_force_x_n",
+    "net_force_y_n",
+    "net_force_z_n",
+    "lip_force_n",  # summed normal force of the used slots in front of the lip-zone depth
+    "jaw_angle_rad",
+    "tip_x_m",
+    "tip_y_m",
+    "tip_z_m",
+    "kinetic_energy_j",
+    "min_contact_dist_m",  # most negative distance (deepest penetration) of the used slots, 0 if none
+    "finite",  # 1 if every sensordata value of the step is finite
+)
+REDUCED = {name: i for i, name in enumerate(REDUCED_COLUMNS)}
 
 
 @dataclass(frozen=True)
@@ -39,32 +70,44 @@ def _slots(sensordata: np.ndarray, layout: ReadoutLayout) -> np.ndarray:
     return block.reshape(*sensordata.shape[:-1], layout.contact_slots, SLOT_WIDTH)
 
 
-def step_traces(
-    sensordata: np.ndarray,
-    layout: ReadoutLayout,
-    planned_tip_pos: np.ndarray,
-    phase: np.ndarray,
-    lip_zone_depth_m: float,
-) -> dict[str, np.ndarray]:
-    """Per-step traces (``schema.TRACE_FIELDS``) from sensordata of shape (B, T, nsensordata)."""
+def reduce_readout(sensordata: np.ndarray, layout: ReadoutLayout, lip_zone_depth_m: float) -> np.ndarray:
+    """The per-step record (``REDUCED_COLUMNS``, last axis) of sensordata (..., nsensordata), float64."""
     slots = _slots(sensordata, layout)
     found = slots[..., 0, 0]  # every slot repeats the total match count
-    normal = slots[..., 1]
     used = np.arange(layout.contact_slots) < np.minimum(found, layout.contact_slots)[..., None]
-    normal = np.where(used, normal, 0.0)
+    normal = np.where(used, slots[..., 1], 0.0)
     n_used = used.sum(axis=-1)
-    force_mean = np.where(n_used > 0, normal.sum(axis=-1) / np.maximum(n_used, 1), 0.0)
+    out = np.empty((*sensordata.shape[:-1], len(REDUCED_COLUMNS)))
+    out[..., REDUCED["force_mean_n"]] = np.where(n_used > 0, normal.sum(axis=-1) / np.maximum(n_used, 1), 0.0)
+    out[..., REDUCED["force_sum_n"]] = normal.sum(axis=-1)
+    out[..., REDUCED["contact_count"]] = found
+    out[..., REDUCED["max_contact_force_n"]] = normal.max(axis=-1, initial=0.0)
+    net = REDUCED["net_force_x_n"]
+    out[..., net : net + 3] = sensordata[..., layout.net_adr : layout.net_adr + 3]
     lip = used & (slots[..., 5] > -lip_zone_depth_m)
-    tip = sensordata[..., layout.tip_pos_adr : layout.tip_pos_adr + 3]
+    out[..., REDUCED["lip_force_n"]] = np.where(lip, normal, 0.0).sum(axis=-1)
+    out[..., REDUCED["jaw_angle_rad"]] = sensordata[..., layout.jaw_adr]
+    tip = REDUCED["tip_x_m"]
+    out[..., tip : tip + 3] = sensordata[..., layout.tip_pos_adr : layout.tip_pos_adr + 3]
+    out[..., REDUCED["kinetic_energy_j"]] = sensordata[..., layout.kinetic_adr]
+    out[..., REDUCED["min_contact_dist_m"]] = np.where(used, slots[..., 4], 0.0).min(axis=-1, initial=0.0)
+    out[..., REDUCED["finite"]] = np.isfinite(sensordata).all(axis=-1)
+    return out
+
+
+def step_traces(reduced: np.ndarray, planned_tip_pos: np.ndarray, phase: np.ndarray) -> dict[str, np.ndarray]:
+    """Per-step traces (``schema.TRACE_FIELDS``) from reduced records of shape (B, T, len(REDUCED_COLUMNS))."""
+    col = {name: reduced[..., i] for name, i in REDUCED.items()}
+    net, tip = REDUCED["net_force_x_n"], REDUCED["tip_x_m"]
     traces = {
-        "force_mean_n": force_mean,
-        "force_sum_n": normal.sum(axis=-1),
-        "contact_count": found,
-        "max_contact_force_n": normal.max(axis=-1, initial=0.0),
-        "net_force_n": sensordata[..., layout.net_adr : layout.net_adr + 3],
-        "lip_force_n": np.where(lip, normal, 0.0).sum(axis=-1),
-        "jaw_angle_rad": sensordata[..., layout.jaw_adr],
-        "spoon_error_mm": 1000.0 * np.linalg.norm(tip - planned_tip_pos, axis=-1),
+        "force_mean_n": col["force_mean_n"],
+        "force_sum_n": col["force_sum_n"],
+        "contact_count": col["contact_count"],
+        "max_contact_force_n": col["max_contact_force_n"],
+        "net_force_n": reduced[..., net : net + 3],
+        "lip_force_n": col["lip_force_n"],
+        "jaw_angle_rad": col["jaw_angle_rad"],
+        "spoon_error_mm": 1000.0 * np.linalg.norm(reduced[..., tip : tip + 3] - planned_tip_pos, axis=-1),
         "phase": phase,
     }
     return {name: np.asarray(traces[name]).astype(TRACE_FIELDS[name][1]) for name in TRACE_FIELDS}

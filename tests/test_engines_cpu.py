@@ -19,7 +19,7 @@ from mjxbite.engines.base import (
     readout_faults,
 )
 from mjxbite.engines.cpu import CpuEngine
-from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, trajectory_metrics
+from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, reduce_readout, trajectory_metrics
 from mjxbite.scene import SceneOptions, build_scene
 from mjxbite.schema import Status
 from mjxbite.trajectory import SHORT_TIMING, BiteParameters, plan_batch
@@ -127,28 +127,37 @@ LAYOUT = ReadoutLayout(
 )
 
 
-def _dist(sd: np.ndarray, b: int, t: int, slot: int) -> tuple[int, ...]:
-    return (b, t, LAYOUT.contact_adr + slot * SLOT_WIDTH + 4)
+def _contact(sd: np.ndarray, b: int, t: int, slot: int, dist: float) -> None:
+    """Put a contact with distance ``dist`` in ``slot`` (the found count, repeated in every slot, covers it)."""
+    found = max(int(sd[b, t, LAYOUT.contact_adr]), slot + 1)
+    sd[b, t, LAYOUT.contact_adr : LAYOUT.contact_adr + K * SLOT_WIDTH : SLOT_WIDTH] = found
+    sd[b, t, LAYOUT.contact_adr + slot * SLOT_WIDTH + 4] = dist
+
+
+def _faults(sd: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    return readout_faults(reduce_readout(sd, LAYOUT, lip_zone_depth_m=0.012))
 
 
 def test_readout_faults_clean_readout():
-    first, why = readout_faults(np.zeros((3, 10, LAYOUT.nsensordata)), LAYOUT)
+    first, why = _faults(np.zeros((3, 10, LAYOUT.nsensordata)))
     assert first.tolist() == [-1, -1, -1] and why == ["", "", ""]
 
 
 def test_readout_faults_each_detector_and_the_earliest_wins():
-    sd = np.zeros((5, 10, LAYOUT.nsensordata))
+    sd = np.zeros((6, 10, LAYOUT.nsensordata))
     sd[0, 4, LAYOUT.jaw_adr] = np.nan
     sd[1, 6, LAYOUT.tip_pos_adr + 2] = np.inf
     sd[2, 3, LAYOUT.kinetic_adr] = MAX_KINETIC_ENERGY_J * 1.01
     sd[2, 2, LAYOUT.kinetic_adr] = MAX_KINETIC_ENERGY_J  # at the bound is not past it
-    sd[_dist(sd, 3, 7, 1)] = -MAX_PENETRATION_M * 1.01
-    sd[_dist(sd, 3, 5, 0)] = -MAX_PENETRATION_M * 0.99  # deep contact, within the bound
+    _contact(sd, 3, 7, 1, -MAX_PENETRATION_M * 1.01)
+    _contact(sd, 3, 5, 0, -MAX_PENETRATION_M * 0.99)  # deep contact, within the bound
     # Row 4: penetration at step 2, NaN later at step 5: the earliest fault is reported.
-    sd[_dist(sd, 4, 2, 0)] = -0.05
+    _contact(sd, 4, 2, 0, -0.05)
     sd[4, 5, LAYOUT.net_adr] = np.nan
-    first, why = readout_faults(sd, LAYOUT)
-    assert first.tolist() == [4, 6, 3, 7, 2]
+    # Row 5: a deep distance left in a slot past the found count is no contact, hence no fault.
+    sd[5, 3, LAYOUT.contact_adr + 2 * SLOT_WIDTH + 4] = -0.05
+    first, why = _faults(sd)
+    assert first.tolist() == [4, 6, 3, 7, 2, -1]
     assert why[0] == why[1] == "non-finite state (NaN/Inf)"
     assert why[2] == "kinetic energy blow-up"
     assert why[3] == why[4] == "penetration beyond bound"

@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, step_traces, trajectory_metrics
+from mjxbite.metrics import (
+    REDUCED,
+    SLOT_WIDTH,
+    ReadoutLayout,
+    reduce_readout,
+    step_traces,
+    trajectory_metrics,
+)
 from mjxbite.schema import METRIC_NAMES, TRACE_FIELDS, Phase
 
 K = 4  # contact slots of the synthetic readout
@@ -45,7 +52,7 @@ def traces_of(sd: np.ndarray, phase: np.ndarray | None = None, planned: np.ndarr
     b, t = sd.shape[:2]
     phase = np.full((b, t), int(Phase.ENTRY), np.int8) if phase is None else phase
     planned = np.zeros((b, t, 3)) if planned is None else planned
-    return step_traces(sd, LAYOUT, planned, phase, LIP_DEPTH)
+    return step_traces(reduce_readout(sd, LAYOUT, LIP_DEPTH), planned, phase)
 
 
 def test_mean_normal_over_used_slots_and_zero_without_contact():
@@ -199,3 +206,56 @@ def test_summed_force_does_not_depend_on_how_many_points_a_touch_makes():
     assert m_one["peak_force_n"][0] == pytest.approx(3 * m_three["peak_force_n"][0])
     assert m_one["peak_summed_force_n"][0] == pytest.approx(m_three["peak_summed_force_n"][0]) == 6.0
     assert m_one["summed_impulse_n_s"][0] == pytest.approx(6.0 * DT)
+
+
+def _parity_readout() -> np.ndarray:
+    """One step of six worlds covering every branch of the reduction."""
+    sd = readout(1, batch=6)
+    put_contacts(sd, 1, 0, [(6.0, 0.0), (2.0, -0.05)])  # one in the lip zone, one deep in the mouth
+    put_contacts(sd, 2, 0, [(1.0, -0.001)] * K, found=K + 3)  # more contacts than slots
+    put_contacts(sd, 3, 0, [(3.0, -0.02)])
+    sd[3, 0, LAYOUT.contact_adr + SLOT_WIDTH + 1] = 100.0  # stale slot past the found count
+    sd[3, 0, LAYOUT.contact_adr + SLOT_WIDTH + 4] = -0.5
+    put_contacts(sd, 4, 0, [(2.0, 0.0)])
+    sd[4, 0, LAYOUT.jaw_adr] = np.nan
+    rng = np.random.default_rng(7)
+    forces, xs = rng.uniform(0, 9, 3), rng.uniform(-0.03, 0, 3)
+    put_contacts(sd, 5, 0, [(float(f), float(x)) for f, x in zip(forces, xs, strict=True)])
+    for b in range(6):  # net force, jaw, tip and kinetic energy: distinct values per world
+        sd[b, 0, LAYOUT.net_adr : LAYOUT.net_adr + 3] = rng.normal(size=3)
+        sd[b, 0, LAYOUT.tip_pos_adr : LAYOUT.tip_pos_adr + 3] = rng.normal(scale=0.05, size=3)
+        sd[b, 0, LAYOUT.kinetic_adr] = rng.uniform(0, 2)
+        if b != 4:
+            sd[b, 0, LAYOUT.jaw_adr] = rng.uniform(0, 0.5)
+    return sd[:, 0]
+
+
+def test_warp_device_reduction_matches_reduce_readout():
+    """The MuJoCo Warp engine reduces on the device with its own kernel: it must equal the host reduction."""
+    wp = pytest.importorskip("warp")
+    from mjxbite.engines.warp_kernels import NREDUCED, readout_addresses
+    from mjxbite.engines.warp_kernels import reduce_readout as reduce_kernel
+
+    sd = _parity_readout().astype(np.float32)  # MuJoCo Warp's sensordata is float32
+    nworld, ring_len, step = len(sd), 4, 6  # step 6 lands in ring row 2
+    with wp.ScopedDevice("cpu"):
+        ring = wp.zeros((ring_len, nworld, NREDUCED), dtype=float)
+        inputs = [
+            wp.array([step], dtype=int),
+            ring_len,
+            readout_addresses(LAYOUT),
+            LIP_DEPTH,
+            wp.array(sd),
+            ring,
+        ]
+        wp.launch(reduce_kernel, dim=nworld, inputs=inputs)
+        got = ring.numpy()
+    want = reduce_readout(sd.astype(np.float64), LAYOUT, LIP_DEPTH)
+    assert np.count_nonzero(got[[0, 1, 3]]) == 0  # only the step's ring row is written
+    finite = [0, 1, 2, 3, 5]
+    np.testing.assert_allclose(got[2][finite], want[finite], rtol=1e-6, atol=1e-7)  # float32 sums
+    assert got[2][4, REDUCED["finite"]] == want[4, REDUCED["finite"]] == 0.0
+    # The branches were really taken: overfull slots, the stale slot ignored, the lip split.
+    assert want[2, REDUCED["contact_count"]] == K + 3
+    assert want[3, REDUCED["min_contact_dist_m"]] == pytest.approx(-0.001)
+    assert want[1, REDUCED["lip_force_n"]] == 6.0

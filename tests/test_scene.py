@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from mjxbite.metrics import SLOT_WIDTH, step_traces
+from mjxbite.metrics import SLOT_WIDTH, reduce_readout, step_traces
 from mjxbite.scene import (
     CONTACT_SENSOR,
     JAW_SENSOR,
@@ -122,7 +122,7 @@ def test_mocap_spoon_follows_plan_in_free_air(head):
         data.mocap_quat[scene.mocap_id] = controls.mocap_quat[0, t]
         mujoco.mj_step(model, data)
         sd[0, t] = data.sensordata
-    traces = step_traces(sd, scene.layout, plan.spoon_pos, plan.phase, scene.lip_zone_depth_m)
+    traces = step_traces(reduce_readout(sd, scene.layout, scene.lip_zone_depth_m), plan.spoon_pos, plan.phase)
     assert traces["contact_count"].max() == 0
     speed = np.linalg.norm(np.diff(plan.spoon_pos[0], axis=0), axis=1).max() / dt
     tc = SPOON_WELD_SOLREF[0]

@@ -2,8 +2,9 @@
 
 Every engine (cpu, mjx, warp) takes the same compiled :class:`~mjxbite.scene.Scene` and
 :class:`~mjxbite.trajectory.TrajectoryBatch` and returns an :class:`EngineResult` whose traces are made by
-:func:`mjxbite.metrics.step_traces`, so users read the same metric names whichever engine ran. Engines
-know nothing of HDF5.
+:func:`mjxbite.metrics.step_traces` from the per-step records of :func:`mjxbite.metrics.reduce_readout`
+(computed on the host, or on the device by MuJoCo Warp), so users read the same metric names whichever
+engine ran. Engines know nothing of HDF5.
 
 Instability is labelled, never recorded as data: NaN/Inf in the readout, kinetic energy past
 ``MAX_KINETIC_ENERGY_J``, spoon-head penetration past ``MAX_PENETRATION_M``, MuJoCo warnings (C MuJoCo
@@ -19,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, step_traces
+from mjxbite.metrics import REDUCED, reduce_readout, step_traces
 from mjxbite.scene import Scene
 from mjxbite.schema import TRACE_FIELDS, Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -62,16 +63,16 @@ class EngineResult:
     notes: list[str] = field(default_factory=list)
 
 
-def readout_faults(sensordata: np.ndarray, layout: ReadoutLayout) -> tuple[np.ndarray, list[str]]:
-    """First failing step per trajectory (-1 if none) and why, from sensordata (B, T, nsensordata)."""
-    batch = sensordata.shape[0]
-    slots = layout.contact_slots
-    dist = sensordata[..., layout.contact_adr : layout.contact_adr + slots * SLOT_WIDTH]
-    dist = dist.reshape(*sensordata.shape[:-1], slots, SLOT_WIDTH)[..., 4]
+def readout_faults(reduced: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """First failing step per trajectory (-1 if none) and why, from reduced records (B, T, ncolumns)."""
+    batch = reduced.shape[0]
     checks = (
-        ("non-finite state (NaN/Inf)", ~np.isfinite(sensordata).all(axis=-1)),
-        ("kinetic energy blow-up", sensordata[..., layout.kinetic_adr] > MAX_KINETIC_ENERGY_J),
-        ("penetration beyond bound", (dist < -MAX_PENETRATION_M).any(axis=-1)),
+        (
+            "non-finite state (NaN/Inf)",
+            (reduced[..., REDUCED["finite"]] < 0.5) | ~np.isfinite(reduced).all(axis=-1),
+        ),
+        ("kinetic energy blow-up", reduced[..., REDUCED["kinetic_energy_j"]] > MAX_KINETIC_ENERGY_J),
+        ("penetration beyond bound", reduced[..., REDUCED["min_contact_dist_m"]] < -MAX_PENETRATION_M),
     )
     first = np.full(batch, -1, dtype=np.int64)
     why = [""] * batch
@@ -128,23 +129,21 @@ class TraceBuffer:
         self.failed_step = np.full(batch, -1, dtype=np.int64)
         self.messages = [""] * batch
 
-    def add(self, rows: np.ndarray | slice, start: int, sensordata: np.ndarray) -> None:
-        """Reduce sensordata (b, t, ns) for trajectories ``rows`` and steps ``start:start+t``."""
-        stop = start + sensordata.shape[1]
-        chunk = step_traces(
-            sensordata,
-            self.layout,
-            self.plan.spoon_pos[rows, start:stop],
-            self.plan.phase[rows, start:stop],
-            self.scene.lip_zone_depth_m,
-        )
-        first, why = readout_faults(sensordata, self.layout)
+    def add(self, rows: np.ndarray | slice, start: int, reduced: np.ndarray) -> None:
+        """Store reduced records (b, t, ncolumns) of trajectories ``rows`` for steps ``start:start+t``."""
+        stop = start + reduced.shape[1]
+        chunk = step_traces(reduced, self.plan.spoon_pos[rows, start:stop], self.plan.phase[rows, start:stop])
+        first, why = readout_faults(reduced)
         idx = np.arange(self.status.size)[rows]
         for name, values in chunk.items():
             self.traces[name][rows, start:stop] = values
         for k in np.flatnonzero(first >= 0):
             step = start + int(first[k])
             self.fail(int(idx[k]), step, Status.DIVERGED, f"{why[k]} at step {step}")
+
+    def add_sensordata(self, rows: np.ndarray | slice, start: int, sensordata: np.ndarray) -> None:
+        """Reduce sensordata (b, t, nsensordata) on the host and store it (see :meth:`add`)."""
+        self.add(rows, start, reduce_readout(sensordata, self.layout, self.scene.lip_zone_depth_m))
 
     def fail(self, row: int, step: int, status: Status, message: str) -> None:
         """Label a trajectory and blank its traces from the failing step on (never keep garbage)."""

@@ -80,7 +80,7 @@ class CpuEngine(Engine):
                     break
             end = stop if failed is None else failed + 1
             with lock:
-                buffer.add(np.array([row]), start, readout[:, : end - start])
+                buffer.add_sensordata(np.array([row]), start, readout[:, : end - start])
                 if failed is not None:
                     names = [mujoco.mjtWarning(i).name for i, w in enumerate(data.warning) if w.number]
                     buffer.fail(

@@ -148,7 +148,7 @@ class MjxEngine(Engine):
                 t_run = time.perf_counter()
             d, sensordata = compiled(*args)
             sensordata = np.asarray(sensordata)[:, : stop - start]
-            buffer.add(slice(None), start, sensordata.astype(np.float64))
+            buffer.add_sensordata(slice(None), start, sensordata.astype(np.float64))
             if progress:
                 progress((stop - start) * nworld)
         device = jax.devices()[0]

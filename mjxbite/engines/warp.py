@@ -3,10 +3,11 @@
 One ``put_model`` per scene; the per-step inputs of every world (ctrl, spoon mocap pose) live on the device
 as (T, nworld, ...) arrays and a step counter on the device indexes them, so one captured CUDA graph
 (inputs -> ``mjw.step`` -> record sensordata -> counter + 1) is replayed T times with no host round trip
-per step. Sensordata is recorded into a device ring of two halves of ``chunk_steps`` steps: while the
-GPU fills one half, the other is copied asynchronously into pinned host memory and reduced there by
-:mod:`mjxbite.metrics`, exactly as for every other engine, so the host's work stays off the GPU's
-critical path.
+per step. Each step's sensordata is reduced on the device to the small per-step record of
+:func:`mjxbite.metrics.reduce_readout` (f_t, summed and lip force, contact count, the fault checks'
+inputs) and written into a device ring of two halves of ``chunk_steps`` steps: while the GPU fills one
+half, the other is copied asynchronously into pinned host memory, where :mod:`mjxbite.metrics` turns it
+into traces exactly as for every other engine, so the host's work stays off the GPU's critical path.
 
 Kernel compilation: Warp compiles one module at a time, when a kernel is first launched, and MuJoCo Warp
 makes many kernels per model (420 s for the soft head on an H100, one module after another). Before the
@@ -165,12 +166,20 @@ class WarpEngine(Engine):
             def fresh_data():
                 return mjw.put_data(model, data0, nworld=nworld, nconmax=nconmax, njmax=njmax)
 
-            from mjxbite.engines.warp_kernels import advance, apply_inputs, apply_mocap, record
+            from mjxbite.engines.warp_kernels import (
+                NREDUCED,
+                advance,
+                apply_inputs,
+                apply_mocap,
+                readout_addresses,
+                reduce_readout,
+            )
 
             step = wp.zeros(1, dtype=int)
             ctrl_all = wp.array(np.ascontiguousarray(controls.ctrl.transpose(1, 0, 2)), dtype=float)
             chunk = min(self.chunk_steps, nstep)
-            ring = wp.zeros((2 * chunk, nworld, model.nsensordata), dtype=float)
+            ring = wp.zeros((2 * chunk, nworld, NREDUCED), dtype=float)
+            adr = readout_addresses(scene.layout)
             has_mocap = scene.mocap_id is not None
             if has_mocap:
                 pos_all = wp.array(np.ascontiguousarray(controls.mocap_pos.transpose(1, 0, 2)), dtype=wp.vec3)
@@ -190,7 +199,9 @@ class WarpEngine(Engine):
                     )
                 mjw.step(m, d)
                 wp.launch(
-                    record, dim=(nworld, model.nsensordata), inputs=[step, 2 * chunk, d.sensordata, ring]
+                    reduce_readout,
+                    dim=nworld,
+                    inputs=[step, 2 * chunk, adr, scene.lip_zone_depth_m, d.sensordata, ring],
                 )
                 wp.launch(advance, dim=1, inputs=[step])
 
@@ -220,12 +231,12 @@ class WarpEngine(Engine):
             compile_s = time.perf_counter() - t_compile
 
             pinned = device.is_cuda
-            host = [wp.empty((chunk, nworld, model.nsensordata), dtype=float, device="cpu", pinned=pinned)]
+            host = [wp.empty((chunk, nworld, NREDUCED), dtype=float, device="cpu", pinned=pinned)]
             host.append(wp.empty_like(host[0], device="cpu", pinned=pinned))
             overflow_host = [wp.empty(nworld, dtype=int, device="cpu", pinned=pinned) for _ in range(2)]
             buffer = TraceBuffer(scene, plan)
 
-            def reduce(half: int, start: int, stop: int, event) -> None:
+            def take_chunk(half: int, start: int, stop: int, event) -> None:
                 if event is not None:
                     wp.synchronize_event(event)
                 readout = host[half].numpy()[: stop - start].transpose(1, 0, 2).astype(np.float64)
@@ -255,9 +266,9 @@ class WarpEngine(Engine):
                 wp.copy(overflow_host[half], d.overflow)
                 event = wp.record_event() if device.is_cuda else None
                 if pending is not None:
-                    reduce(*pending)
+                    take_chunk(*pending)
                 pending = (half, start, stop, event)
             if pending is not None:
-                reduce(*pending)
+                take_chunk(*pending)
             run_s = time.perf_counter() - t_run
         return buffer.result(compile_s=compile_s, run_s=run_s, device=f"warp:{device.alias} ({device.name})")

@@ -2,7 +2,25 @@
 
 import warp as wp
 
-__all__ = ["advance", "apply_inputs", "apply_mocap", "record"]
+from mjxbite.metrics import REDUCED, SLOT_WIDTH
+
+__all__ = ["NREDUCED", "advance", "apply_inputs", "apply_mocap", "readout_addresses", "reduce_readout"]
+
+#: Columns of the reduced record (``mjxbite.metrics.REDUCED_COLUMNS``), as Warp compile-time constants.
+NREDUCED = len(REDUCED)
+_C = {name: wp.constant(i) for name, i in REDUCED.items()}
+_FORCE_MEAN = _C["force_mean_n"]
+_FORCE_SUM = _C["force_sum_n"]
+_COUNT = _C["contact_count"]
+_MAX_FORCE = _C["max_contact_force_n"]
+_NET = _C["net_force_x_n"]
+_LIP = _C["lip_force_n"]
+_JAW = _C["jaw_angle_rad"]
+_TIP = _C["tip_x_m"]
+_KINETIC = _C["kinetic_energy_j"]
+_MIN_DIST = _C["min_contact_dist_m"]
+_FINITE = _C["finite"]
+_SLOT_WIDTH = wp.constant(SLOT_WIDTH)
 
 
 @wp.kernel
@@ -29,15 +47,76 @@ def apply_mocap(
     mocap_quat[world, mocap_id] = quat_all[step[0], world]
 
 
+@wp.struct
+class ReadoutAddresses:
+    """Where the reduction reads in sensordata (``mjxbite.metrics.ReadoutLayout``)."""
+
+    contact: int
+    slots: int
+    net: int
+    jaw: int
+    tip: int
+    kinetic: int
+
+
+def readout_addresses(layout) -> ReadoutAddresses:
+    """The kernel's view of a ``mjxbite.metrics.ReadoutLayout``."""
+    adr = ReadoutAddresses()
+    adr.contact, adr.slots = layout.contact_adr, layout.contact_slots
+    adr.net, adr.jaw, adr.tip, adr.kinetic = (
+        layout.net_adr,
+        layout.jaw_adr,
+        layout.tip_pos_adr,
+        layout.kinetic_adr,
+    )
+    return adr
+
+
 @wp.kernel
-def record(
+def reduce_readout(
     step: wp.array(dtype=int),
     ring_len: int,
+    adr: ReadoutAddresses,
+    lip_zone_depth_m: float,
     sensordata: wp.array2d(dtype=float),
     ring: wp.array3d(dtype=float),
 ):
-    world, i = wp.tid()
-    ring[step[0] % ring_len, world, i] = sensordata[world, i]
+    """One world's step reduced to the record of ``mjxbite.metrics.reduce_readout``, into the ring."""
+    world = wp.tid()
+    row = step[0] % ring_len
+    found = sensordata[world, adr.contact]
+    n = wp.min(int(found), adr.slots)
+    total = wp.float32(0.0)
+    biggest = wp.float32(0.0)
+    lip = wp.float32(0.0)
+    deepest = wp.float32(0.0)
+    for k in range(n):
+        base = adr.contact + k * _SLOT_WIDTH
+        normal = sensordata[world, base + 1]
+        total += normal
+        biggest = wp.max(biggest, normal)
+        deepest = wp.min(deepest, sensordata[world, base + 4])
+        if sensordata[world, base + 5] > -lip_zone_depth_m:
+            lip += normal
+    finite = wp.float32(1.0)
+    for i in range(sensordata.shape[1]):
+        if not wp.isfinite(sensordata[world, i]):
+            finite = 0.0
+    mean = wp.float32(0.0)
+    if n > 0:
+        mean = total / wp.float32(n)
+    ring[row, world, _FORCE_MEAN] = mean
+    ring[row, world, _FORCE_SUM] = total
+    ring[row, world, _COUNT] = found
+    ring[row, world, _MAX_FORCE] = biggest
+    for j in range(3):
+        ring[row, world, _NET + j] = sensordata[world, adr.net + j]
+        ring[row, world, _TIP + j] = sensordata[world, adr.tip + j]
+    ring[row, world, _LIP] = lip
+    ring[row, world, _JAW] = sensordata[world, adr.jaw]
+    ring[row, world, _KINETIC] = sensordata[world, adr.kinetic]
+    ring[row, world, _MIN_DIST] = deepest
+    ring[row, world, _FINITE] = finite
 
 
 @wp.kernel
