@@ -175,3 +175,12 @@ def test_unknown_integrator_and_solver_name_the_options(head):
 def test_implicitfast_with_flex_is_refused(head, tier):
     with pytest.raises(SceneError, match="flex"):
         build_scene(head, SceneOptions(tier=tier, integrator="implicitfast"))
+
+
+@pytest.mark.parametrize(
+    ("tier", "expected"),
+    [("mocap", mujoco.mjtIntegrator.mjINT_DISCRETE), ("rigid", mujoco.mjtIntegrator.mjINT_IMPLICITFAST)],
+)
+def test_auto_integrator_is_discrete_for_flex_and_implicitfast_without(head, tier, expected):
+    # implicitfast is what MJX-JAX runs: a rigid-tier config needs no integrator line to get the mjx engine.
+    assert build_scene(head, SceneOptions(tier=tier)).model.opt.integrator == expected
