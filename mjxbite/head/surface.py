@@ -20,10 +20,13 @@ __all__ = [
     "HeadShape",
     "HeadSurface",
     "SurfaceError",
+    "axis_matrix",
     "carve_mouth",
     "cavity_depth_m",
     "load_surface",
     "procedural_head",
+    "read_mesh",
+    "unit_scale",
 ]
 
 _UNIT_SCALE = {"m": 1.0, "dm": 0.1, "cm": 0.01, "mm": 0.001}
@@ -196,8 +199,8 @@ def _orient_outward(mesh: trimesh.Trimesh) -> None:
         mesh.invert()
 
 
-def _axis_matrix(up: str, forward: str) -> np.ndarray:
-    """Rotation taking the file's axes to the mouth frame (+x forward, +z up)."""
+def axis_matrix(up: str, forward: str) -> np.ndarray:
+    """Rotation (3, 3) taking a file's axes to the mouth frame's: ``forward`` -> +x, ``up`` -> +z."""
     sign_f = -1.0 if forward.startswith("-") else 1.0
     sign_u = -1.0 if up.startswith("-") else 1.0
     f_axis, u_axis = forward.lstrip("-+"), up.lstrip("-+")
@@ -227,24 +230,9 @@ def load_surface(
     them; a mesh with closed lips or no cavity gets the procedural cavity carved at the landmark.
     """
     path = Path(path)
-    if units not in _UNIT_SCALE:
-        raise SurfaceError(f"{path}: units must be one of {sorted(_UNIT_SCALE)}, got {units!r}")
-    if not path.is_file():
-        raise SurfaceError(f"{path}: no such mesh file")
-    try:
-        # process=False: processing silently drops NaN vertices (and their faces) before they can be reported.
-        loaded = trimesh.load(path, force="mesh", process=False)
-    except Exception as exc:  # trimesh raises many types for unreadable files
-        raise SurfaceError(f"{path}: cannot read mesh ({exc})") from exc
-    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise SurfaceError(f"{path}: the mesh is empty (no triangles)")
-    if not np.isfinite(loaded.vertices).all():
-        raise SurfaceError(f"{path}: the mesh has NaN or infinite vertex coordinates")
-
-    rot = _axis_matrix(up, forward)
+    mesh = read_mesh(path, units=units, up=up, forward=forward)
+    rot = axis_matrix(up, forward)
     scale = _UNIT_SCALE[units]
-    verts = (loaded.vertices * scale) @ rot.T
-    mesh = trimesh.Trimesh(verts, loaded.faces, process=True)
     size = float(np.max(mesh.extents))
     if not _HEAD_SIZE_RANGE_M[0] <= size <= _HEAD_SIZE_RANGE_M[1]:
         raise SurfaceError(
@@ -260,6 +248,38 @@ def load_surface(
         mesh = carve_mouth(mesh, cavity, path)
     digest = hashlib.sha256(path.read_bytes()).hexdigest()
     return HeadSurface(mesh, cavity, rest_jaw_deg, str(path), digest)
+
+
+def read_mesh(path: str | Path, *, units: str = "m", up: str = "y", forward: str = "z") -> trimesh.Trimesh:
+    """Read a triangle mesh (OBJ/STL/PLY) into metres with the mouth frame's axes (+x forward, +z up).
+
+    The origin stays the file's. Duplicate vertices are merged; an unreadable or empty file, NaN
+    coordinates, unknown units or bad axes raise :class:`SurfaceError` naming the file.
+    """
+    path = Path(path)
+    if units not in _UNIT_SCALE:
+        raise SurfaceError(f"{path}: units must be one of {sorted(_UNIT_SCALE)}, got {units!r}")
+    if not path.is_file():
+        raise SurfaceError(f"{path}: no such mesh file")
+    try:
+        # process=False: processing silently drops NaN vertices (and their faces) before they can be reported.
+        loaded = trimesh.load(path, force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many types for unreadable files
+        raise SurfaceError(f"{path}: cannot read mesh ({exc})") from exc
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise SurfaceError(f"{path}: the mesh is empty (no triangles)")
+    if not np.isfinite(loaded.vertices).all():
+        raise SurfaceError(f"{path}: the mesh has NaN or infinite vertex coordinates")
+    rot = axis_matrix(up, forward)
+    verts = (loaded.vertices * _UNIT_SCALE[units]) @ rot.T
+    return trimesh.Trimesh(verts, loaded.faces, process=True)
+
+
+def unit_scale(units: str) -> float:
+    """Metres per file unit (m, dm, cm, mm)."""
+    if units not in _UNIT_SCALE:
+        raise SurfaceError(f"units must be one of {sorted(_UNIT_SCALE)}, got {units!r}")
+    return _UNIT_SCALE[units]
 
 
 def _repair(mesh: trimesh.Trimesh, path: Path) -> None:
