@@ -19,6 +19,7 @@ from mjxbite.head.build import (
 from mjxbite.head.check import MAX_REST_SAG_M, MIN_LIP_OPENING_M, HeadCheck, check_head, lip_gap_m
 from mjxbite.head.skinning import SkinningError, TendonMaterial, detect_skull_contacts, injective_nearest
 from mjxbite.head.skull import JawActuator, SkullPart, SkullShape, fit_skull
+from mjxbite.head.skullmesh import SkullError, SkullFit, SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import (
     CavityShape,
     HeadShape,
@@ -45,6 +46,9 @@ __all__ = [
     "HeadSurface",
     "JawActuator",
     "SkinningError",
+    "SkullError",
+    "SkullFit",
+    "SkullMeshes",
     "SkullPart",
     "SkullShape",
     "SoftMaterial",
@@ -59,6 +63,7 @@ __all__ = [
     "default_head",
     "detect_skull_contacts",
     "fit_skull",
+    "fit_skull_meshes",
     "injective_nearest",
     "lip_gap_m",
     "load_head",

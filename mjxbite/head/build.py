@@ -19,6 +19,7 @@ import numpy as np
 from mjxbite import __version__
 from mjxbite.head.skinning import TendonMaterial, add_tendons, detect_skull_contacts, injective_nearest
 from mjxbite.head.skull import SkullShape, add_skull, fit_skull
+from mjxbite.head.skullmesh import SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import HeadSurface, procedural_head
 from mjxbite.head.tetra import TetMesh, tet_quality, tetrahedralize
 
@@ -64,6 +65,7 @@ class HeadOptions:
     material: SoftMaterial = SoftMaterial()
     tendon: TendonMaterial = TendonMaterial()
     skull: SkullShape | None = None  # None: the default layout fitted to the surface's extents
+    skull_meshes: SkullMeshes | None = None  # user skull + mandible meshes, fitted (ignored with skull)
     neck_anchor_m: float = 0.01  # vertices this close to the neck cut are tied to the skull (the spine)
     lip_zone_depth_m: float = 0.012  # contacts in front of this depth count as lip contacts
 
@@ -132,16 +134,27 @@ def build_head(
     """Tetrahedralise the surface, add the skull, skin it, and return the finished head."""
     options = options or HeadOptions()
     say = progress or (lambda _msg: None)
+    fit = None
+    if options.skull is None and options.skull_meshes is not None:
+        # Before fTetWild: a skull that cannot be fitted should fail in seconds, not after minutes.
+        say(f"fitting the skull meshes {options.skull_meshes.skull_path}, {options.skull_meshes.jaw_path}")
+        fit = fit_skull_meshes(surface, options.skull_meshes)
+        say(
+            f"skull fitted: scale {fit.scale:.3f}, {len(fit.shape.upper)} + {len(fit.shape.mandible)} "
+            f"convex pieces, {1000 * fit.vault_tissue_m:.1f} mm of tissue over the vault"
+        )
+    skull = options.skull or (fit.shape if fit else fit_skull(surface.mesh.extents))
     say(f"tetrahedralising to ~{options.vertices} vertices (fTetWild)")
     tets = tetrahedralize(surface.mesh, options.vertices, progress=say)
     quality = tet_quality(tets)
-    skull = options.skull or fit_skull(surface.mesh.extents)
 
     spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
     add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
     model = spec.compile()
     skull_bodies = {model.body("skull").id, model.body("mandible").id}
-    contacts, bodies = detect_skull_contacts(model, skull_bodies)
+    # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
+    pieces = any(part.type == "mesh" for part in (*skull.upper, *skull.mandible))
+    contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
     say(f"skinning: {len(contacts)} skull-flex contacts")
 
     neck = np.where(tets.vertices[:, 2] < tets.vertices[:, 2].min() + options.neck_anchor_m)[0]
@@ -181,6 +194,13 @@ def build_head(
         "lower_lip_vertices": lower,
         "extents_m": [float(x) for x in surface.mesh.extents],
     }
+    if fit is not None:  # only then: a procedural head's head.json stays as it was
+        info["skull_meshes"] = {
+            "skull": options.skull_meshes.skull_path,
+            "jaw": options.skull_meshes.jaw_path,
+            "sha256": options.skull_meshes.sha256(),
+            **fit.as_dict(),
+        }
     say(f"built: {tets.nvert} vertices, {len(tets.tets)} tets, {final.ntendon} tendons, nv {final.nv}")
     return BuiltHead(spec.to_xml(), info, surface, tets)
 
@@ -238,7 +258,8 @@ def default_head(
     options = options or HeadOptions()
     if options == HeadOptions() and (SHIPPED_DEFAULT_DIR / "head.json").is_file():
         return load_head(SHIPPED_DEFAULT_DIR)
-    key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}".encode()).hexdigest()[:16]
+    meshes = options.skull_meshes.sha256() if options.skull_meshes else ""  # edited files: a new key
+    key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}{meshes}".encode()).hexdigest()[:16]
     folder = _cache_dir() / f"default-{key}"
     if (folder / "head.json").is_file():
         return load_head(folder)

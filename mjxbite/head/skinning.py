@@ -56,11 +56,16 @@ def injective_nearest(contacts: np.ndarray, vertices: np.ndarray) -> np.ndarray:
     return chosen
 
 
-def detect_skull_contacts(model: mujoco.MjModel, skull_bodies: set[int]) -> tuple[np.ndarray, np.ndarray]:
+def detect_skull_contacts(
+    model: mujoco.MjModel, skull_bodies: set[int], *, one_per_element: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     """Skull-flex contacts at the rest pose: (positions (n, 3), body id of the skull part (n,)).
 
     Sorted by (body, geom, position) so the order, and therefore the map, does not depend on the
-    collision pipeline's internal ordering.
+    collision pipeline's internal ordering. MuJoCo reports one contact per (geom, flex element) pair;
+    with ``one_per_element`` only the deepest contact of each (body, element) pair is kept, so a bone cut
+    into convex pieces (a user skull mesh) gives the contacts of one bone, as the paper's single mesh
+    geom per body does, instead of one per piece that an element overlaps.
     """
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
@@ -72,11 +77,19 @@ def detect_skull_contacts(model: mujoco.MjModel, skull_bodies: set[int]) -> tupl
             continue
         body = int(model.geom_bodyid[geom])
         if body in skull_bodies:
-            rows.append((body, int(geom), *np.round(con.pos, 9)))
+            elem = int(max(con.elem[0], con.elem[1]))
+            rows.append((body, int(geom), *np.round(con.pos, 9), float(con.dist), elem))
     if not rows:
         return np.zeros((0, 3)), np.zeros(0, dtype=np.int64)
     rows.sort()
-    arr = np.array(rows, dtype=float)
+    if one_per_element:
+        deepest: dict[tuple[int, int], tuple] = {}
+        for row in rows:
+            key = (row[0], row[6])
+            if key not in deepest or row[5] < deepest[key][5]:  # ties: the first in sorted order
+                deepest[key] = row
+        rows = sorted(deepest.values())
+    arr = np.array([row[:5] for row in rows], dtype=float)
     return arr[:, 2:5], arr[:, 0].astype(np.int64)
 
 

@@ -4,7 +4,8 @@ The paper joins skull and mandible with a 6-DoF joint; here the opening rotation
 temporomandibular (TMJ) axis is the one actuated hinge and the other five DoFs are absent (the jaw
 neither translates nor yaws), which is what a static-head bite-transfer study needs. The procedural skull
 is made of capsules and boxes (every engine collides them) and is fitted to the head by scaling the
-default layout with the head's extents about the mouth landmark, so it also serves user meshes.
+default layout with the head's extents about the mouth landmark, so it also serves user meshes. User
+skull meshes (``mjxbite.head.skullmesh``) arrive here as ``mesh`` parts: convex pieces of the bone.
 """
 
 from __future__ import annotations
@@ -26,10 +27,14 @@ class SkullPart:
     """One collision primitive, positioned in the mouth frame at the head's rest jaw pose."""
 
     name: str
-    type: str  # "capsule" (fromto) or "box" (pos + half sizes)
-    size: tuple[float, ...]
+    type: str  # "capsule" (fromto), "box" (pos + half sizes) or "mesh" (points: a convex piece)
+    size: tuple[float, ...] = ()
     fromto: tuple[float, ...] = ()
     pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    #: Vertices of a ``mesh`` part (MuJoCo collides their convex hull), mouth frame, rest jaw pose.
+    points: tuple[tuple[float, float, float], ...] = ()
+    #: The paper gives the skull near-zero mass: the soft head carries the mass.
+    mass_kg: float = 1e-4
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,8 @@ class SkullShape:
     mandible: tuple[SkullPart, ...] = field(default_factory=_default_mandible)
     tmj_pos_m: tuple[float, float, float] = (-0.085, 0.0, 0.012)
     jaw: JawActuator = JawActuator()
+    #: Hinge axis (unit, mouth frame); a positive rotation about it opens the jaw (chin down).
+    tmj_axis: tuple[float, float, float] = (0.0, 1.0, 0.0)
 
 
 def fit_skull(extents_m: np.ndarray, shape: SkullShape | None = None) -> SkullShape:
@@ -85,6 +92,9 @@ def fit_skull(extents_m: np.ndarray, shape: SkullShape | None = None) -> SkullSh
     radius_scale = float(np.cbrt(np.prod(s)))
 
     def scaled(part: SkullPart) -> SkullPart:
+        if part.type == "mesh":
+            pts = tuple(tuple(float(x) for x in p) for p in np.multiply(part.points, s))
+            return SkullPart(part.name, part.type, points=pts, mass_kg=part.mass_kg)
         if part.type == "capsule":
             ft = tuple(float(x) for x in (np.reshape(part.fromto, (2, 3)) * s).ravel())
             return SkullPart(part.name, part.type, (part.size[0] * radius_scale,), fromto=ft)
@@ -100,13 +110,23 @@ def fit_skull(extents_m: np.ndarray, shape: SkullShape | None = None) -> SkullSh
         mandible=tuple(scaled(p) for p in shape.mandible),
         tmj_pos_m=tuple(float(x) for x in np.multiply(shape.tmj_pos_m, s)),
         jaw=shape.jaw,
+        tmj_axis=shape.tmj_axis,
     )
 
 
-def _add_part(body: mujoco.MjsBody, part: SkullPart, offset: np.ndarray, bits: int) -> None:
-    geom = body.add_geom(name=part.name, contype=bits, conaffinity=bits, mass=1e-4)
+def _add_part(
+    spec: mujoco.MjSpec, body: mujoco.MjsBody, part: SkullPart, offset: np.ndarray, bits: int
+) -> None:
+    geom = body.add_geom(name=part.name, contype=bits, conaffinity=bits, mass=part.mass_kg)
     geom.rgba = [0.93, 0.91, 0.84, 1.0]
-    if part.type == "capsule":
+    if part.type == "mesh":
+        # The vertices are given in the body frame and the geom sits at the body origin: MuJoCo moves
+        # the mesh to its inertial frame and offsets the geom to match, so the hull stays where it is.
+        points = np.asarray(part.points, float) - offset
+        spec.add_mesh(name=f"{part.name}_hull", uservert=points.ravel().tolist())
+        geom.type = mujoco.mjtGeom.mjGEOM_MESH
+        geom.meshname = f"{part.name}_hull"
+    elif part.type == "capsule":
         geom.type = mujoco.mjtGeom.mjGEOM_CAPSULE
         geom.size = [part.size[0], 0.0, 0.0]
         geom.fromto = (np.reshape(part.fromto, (2, 3)) - offset).ravel()
@@ -115,14 +135,14 @@ def _add_part(body: mujoco.MjsBody, part: SkullPart, offset: np.ndarray, bits: i
         geom.size = list(part.size)
         geom.pos = np.asarray(part.pos) - offset
     else:
-        raise ValueError(f"skull part {part.name!r}: unknown type {part.type!r} (capsule or box)")
+        raise ValueError(f"skull part {part.name!r}: unknown type {part.type!r} (capsule, box or mesh)")
 
 
 def add_skull(spec: mujoco.MjSpec, shape: SkullShape, rest_jaw_deg: float, *, collision_bits: int) -> None:
     """Add body ``skull`` (fixed to the world) and body ``mandible`` (hinge ``jaw``, servo ``jaw``)."""
     skull = spec.worldbody.add_body(name="skull")
     for part in shape.upper:
-        _add_part(skull, part, np.zeros(3), collision_bits)
+        _add_part(spec, skull, part, np.zeros(3), collision_bits)
     tmj = np.asarray(shape.tmj_pos_m, float)
     mandible = skull.add_body(name="mandible", pos=tmj)
     jaw = shape.jaw
@@ -131,7 +151,7 @@ def add_skull(spec: mujoco.MjSpec, shape: SkullShape, rest_jaw_deg: float, *, co
     mandible.add_joint(
         name="jaw",
         type=mujoco.mjtJoint.mjJNT_HINGE,
-        axis=[0.0, 1.0, 0.0],
+        axis=list(shape.tmj_axis),
         ref=math.radians(rest_jaw_deg),
         range=[0.0, max_open],
         limited=mujoco.mjtLimited.mjLIMITED_TRUE,
@@ -139,7 +159,7 @@ def add_skull(spec: mujoco.MjSpec, shape: SkullShape, rest_jaw_deg: float, *, co
         damping=jaw.damping_nms_per_rad,
     )
     for part in shape.mandible:
-        _add_part(mandible, part, tmj, collision_bits)
+        _add_part(spec, mandible, part, tmj, collision_bits)
     # The skull has no joint, so MuJoCo's parent filter (which spares the world) does not separate it
     # from its child: exclude the pair explicitly, or the jaw would jam against the upper skull.
     spec.add_exclude(bodyname1="skull", bodyname2="mandible")
