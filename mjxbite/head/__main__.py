@@ -2,7 +2,18 @@
 
     python -m mjxbite.head build --out DIR [--mesh PATH --units m --up y --forward z --mouth X,Y,Z]
                                  [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
+                                 [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
+                                 [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
+                                 [--skull-transform M11,M12,...,M44]
     python -m mjxbite.head check DIR
+
+Without ``--skull`` the procedural skull is fitted. ``--skull`` / ``--jaw`` give an upper skull and a
+mandible mesh (one frame, e.g. OpenSim's hat_skull.stl / hat_jaw.stl: metres, Y up, X forward); they are
+cut into convex pieces and fitted inside the head: incisors just behind the lips, a uniform scale that
+leaves 4 mm of tissue over the cranial vault, the jaw hinge through the condyles. ``--skull-scale``
+fixes the scale, ``--tmj`` the hinge centre (skull files' coordinates and units), ``--jaw-mesh-deg`` the
+opening the jaw mesh is drawn at, ``--skull-transform`` (16 numbers, row-major) the whole placement from
+the files' coordinates to the mouth frame in metres.
 
 Only parses arguments and calls library functions; user errors print one ``error: ...`` line and exit 2.
 """
@@ -16,10 +27,11 @@ from dataclasses import replace
 
 from mjxbite.head.build import HeadError, HeadOptions, SoftMaterial, build_head, load_head, write_head
 from mjxbite.head.skinning import SkinningError
+from mjxbite.head.skullmesh import SkullError, SkullMeshes
 from mjxbite.head.surface import HeadShape, SurfaceError, load_surface, procedural_head
 from mjxbite.head.tetra import TetError
 
-USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError)
+USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError, SkullError)
 
 
 def _triple(text: str) -> tuple[float, float, float]:
@@ -30,6 +42,16 @@ def _triple(text: str) -> tuple[float, float, float]:
     if len(values) != 3:
         raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}")
     return values  # type: ignore[return-value]
+
+
+def _matrix(text: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected 16 comma-separated numbers, got {text!r}") from None
+    if len(values) != 16:
+        raise argparse.ArgumentTypeError(f"expected 16 numbers (a row-major 4x4), got {len(values)}")
+    return values
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -49,6 +71,17 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--rest-jaw-deg", type=float, default=HeadShape().rest_jaw_deg, help="jaw opening the mesh shows"
     )
+    b.add_argument("--skull", help="upper skull mesh (OBJ/STL/PLY); default: the procedural skull")
+    b.add_argument("--jaw", help="mandible mesh, in the same frame as --skull (required with --skull)")
+    b.add_argument(
+        "--skull-units", default="m", choices=["m", "dm", "cm", "mm"], help="units of the skull meshes"
+    )
+    b.add_argument("--skull-up", default="y", help="the skull meshes' up axis (OpenSim: y)")
+    b.add_argument("--skull-forward", default="x", help="the axis the skull's face looks along (OpenSim: x)")
+    b.add_argument("--skull-scale", type=float, help="uniform skull scale (default: fitted to the head)")
+    b.add_argument("--tmj", type=_triple, help="jaw hinge centre X,Y,Z in the skull files' coordinates")
+    b.add_argument("--jaw-mesh-deg", type=float, default=0.0, help="jaw opening the --jaw mesh is drawn at")
+    b.add_argument("--skull-transform", type=_matrix, help="row-major 4x4: skull files -> mouth frame (m)")
 
     c = sub.add_parser("check", help="simulate a head folder at rest and through a jaw cycle")
     c.add_argument("dir", help="head folder")
@@ -79,11 +112,33 @@ def _build(args: argparse.Namespace) -> int:
         _say("generating the procedural head surface")
         surface = procedural_head(replace(HeadShape(), rest_jaw_deg=args.rest_jaw_deg))
     material = replace(SoftMaterial(), young_pa=args.young, poisson=args.poisson)
-    options = HeadOptions(vertices=args.vertices, material=material)
+    options = HeadOptions(vertices=args.vertices, material=material, skull_meshes=_skull_meshes(args))
     head = build_head(surface, options, progress=_say)
     out = write_head(head, args.out)
     _say(f"wrote {out}/head.xml, head.json, surface.stl in {time.perf_counter() - t0:.1f} s")
     return 0
+
+
+def _skull_meshes(args: argparse.Namespace) -> SkullMeshes | None:
+    """The user skull from ``--skull`` / ``--jaw`` and their overrides, or None for the procedural one."""
+    if not args.skull and not args.jaw:
+        for flag in ("skull_scale", "tmj", "skull_transform"):
+            if getattr(args, flag) is not None:
+                raise HeadError(f"--{flag.replace('_', '-')} needs --skull and --jaw")
+        return None
+    if not (args.skull and args.jaw):
+        raise HeadError("--skull and --jaw go together: pass both the upper skull and the mandible mesh")
+    return SkullMeshes(
+        skull_path=args.skull,
+        jaw_path=args.jaw,
+        units=args.skull_units,
+        up=args.skull_up,
+        forward=args.skull_forward,
+        jaw_mesh_deg=args.jaw_mesh_deg,
+        scale=args.skull_scale,
+        tmj=args.tmj,
+        transform=args.skull_transform,
+    )
 
 
 def _check(args: argparse.Namespace) -> int:
