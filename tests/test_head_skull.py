@@ -207,7 +207,7 @@ def fitted(myosim):
 @needs_shared
 def test_myosim_fit_places_the_skull_inside_the_head(fitted):
     surface, fit = fitted
-    # Measured: scale 0.940, 4.0 mm of tissue over the vault (the bound), 32 + 10 pieces.
+    # Measured: scale 0.940, 4.0 mm of tissue over the vault (the bound), 32 + 10 pieces + the spine.
     assert 0.85 < fit.scale < 1.05
     assert fit.vault_tissue_m >= 0.004 - 1e-6
     tmj = np.array(fit.shape.tmj_pos_m)
@@ -219,6 +219,8 @@ def test_myosim_fit_places_the_skull_inside_the_head(fitted):
 
     depth = _Depth(surface.mesh)
     for part in (*fit.shape.upper, *fit.shape.mandible):
+        if part.type != "mesh":
+            continue
         p = np.array(part.points)
         out = p[depth(p) < 0]
         in_cavity = (
@@ -232,8 +234,14 @@ def test_myosim_fit_places_the_skull_inside_the_head(fitted):
 @needs_shared
 def test_myosim_pieces_leave_the_spoon_path_free(fitted):
     _, fit = fitted
-    hulls = [np.array(p.points) for p in (*fit.shape.upper, *fit.shape.mandible)]
+    parts = (*fit.shape.upper, *fit.shape.mandible)
+    hulls = [np.array(p.points) for p in parts if p.type == "mesh"]
     assert not points_in_hulls(CORRIDOR, hulls).any()
+    # The spine capsule (the one primitive) stays behind it too.
+    (spine,) = [p for p in parts if p.type == "capsule"]
+    a, b = np.reshape(spine.fromto, (2, 3))
+    t = np.clip((CORRIDOR - a) @ (b - a) / np.dot(b - a, b - a), 0.0, 1.0)
+    assert np.linalg.norm(CORRIDOR - (a + t[:, None] * (b - a)), axis=1).min() > spine.size[0]
     # The mandible as one convex hull (what MuJoCo would collide without the decomposition) blocks it.
     whole = np.vstack([np.array(p.points) for p in fit.shape.mandible])
     assert points_in_hulls(CORRIDOR, [whole[ConvexHull(whole).vertices]]).mean() > 0.4  # measured 47%
@@ -269,19 +277,20 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_head):
     anchors = np.array(
         [model.site_bodyid[model.wrap_objid[model.tendon_adr[k]]] for k in range(model.ntendon)]
     )
-    # Measured at ~150 vertices: 120-136 tendons, 21-37 of them on the mandible.
+    # Measured at ~150 vertices: 132-146 tendons, 26-37 of them on the mandible.
     assert np.sum(anchors == mandible) == info["ntendon_mandible"] >= 10
     assert np.sum(anchors == skull) >= 50
     assert np.max(np.abs(data.ten_length)) < 1e-5  # zero length at rest
-    # The pieces are mesh geoms on the skull's collision bit: no skull-flex contact remains.
-    pieces = [g for g in range(model.ngeom) if model.geom_bodyid[g] in (skull, mandible)]
-    assert all(model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH for g in pieces)
-    assert all(model.geom_contype[g] == model.geom_conaffinity[g] == SKULL_BITS for g in pieces)
+    # The bones are on the skull's collision bit: no skull-flex contact remains.
+    bones = [g for g in range(model.ngeom) if model.geom_bodyid[g] in (skull, mandible)]
+    assert all(model.geom_contype[g] == model.geom_conaffinity[g] == SKULL_BITS for g in bones)
+    pieces = [g for g in bones if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+    assert [model.geom(g).name for g in bones if g not in pieces] == ["spine"]  # the one capsule
     for i in range(data.ncon):
         c = data.contact[i]
         assert not (max(c.geom) >= 0 and model.geom_bodyid[max(c.geom)] in (skull, mandible))
-    # Near-zero skull mass, as the procedural skull (3e-4 + 5e-4 kg).
-    assert model.body_mass[skull] + model.body_mass[mandible] == pytest.approx(8e-4, rel=1e-6)
+    # Near-zero skull mass, as the procedural skull (3e-4 + 5e-4 kg, + 1e-4 for the spine).
+    assert model.body_mass[skull] + model.body_mass[mandible] == pytest.approx(9e-4, rel=1e-6)
     # And the mouth stays free in the compiled model too (hull vertices in world coordinates).
     hulls = []
     for g in pieces:
@@ -295,10 +304,10 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_head):
 def test_myosim_head_is_stable_and_the_lips_part(myosim_head):
     c = check_head(myosim_head)
     assert c.finite and c.warnings == {}
-    assert c.rest_sag_m < MAX_REST_SAG_M  # measured 1.5 mm at ~150 vertices
+    assert c.rest_sag_m < MAX_REST_SAG_M  # measured 1.1-1.3 mm at ~150 vertices
     # At ~150 vertices the mouth is a handful of vertices inside the cavity and the MyoSim teeth sit
-    # right at it: the lips parted 3.5-4.5 mm in four builds (the 5 mm bound of check_head is met from
-    # ~250 vertices: 9-19 mm; 16 mm at 356). Here: they part, by more than 2 mm.
+    # right at it: the lips parted 4.3-5.5 mm in three builds, at check_head's 5 mm bound (met from ~250
+    # vertices: 10-15 mm). Here: they part, by more than 2 mm.
     assert c.lip_gap_open_m - c.lip_gap_closed_m > 0.002
     assert c.returned_m < 0.002
 
@@ -313,14 +322,15 @@ def test_myosim_overrides_scale_tmj_and_transform(fitted, myosim):
     rot = axis_matrix("y", "x")
     files = trimesh.load(myosim.skull_path, force="mesh").vertices @ rot.T
     shift = np.array(fixed.shape.tmj_pos_m) - np.asarray(tmj_file) @ rot.T
-    assert cKDTree(files + shift).query(np.vstack([p.points for p in fixed.shape.upper]))[0].max() < 1e-9
+    placed = np.vstack([p.points for p in fixed.shape.upper if p.type == "mesh"])
+    assert cKDTree(files + shift).query(placed)[0].max() < 1e-9
     # An explicit transform places the files' vertices exactly where it says.
     offset = np.array([-0.09, 0.0, -0.50])
     matrix = np.eye(4)
     matrix[:3, :3], matrix[:3, 3] = rot, offset
     moved = fit_skull_meshes(surface, replace(myosim, transform=tuple(matrix.ravel())))
     assert moved.scale == pytest.approx(1.0)
-    hull_points = np.vstack([np.array(p.points) for p in moved.shape.upper])
+    hull_points = np.vstack([np.array(p.points) for p in moved.shape.upper if p.type == "mesh"])
     assert cKDTree(files + offset).query(hull_points)[0].max() < 1e-9
     with pytest.raises(SkullError, match="mirroring"):
         fit_skull_meshes(surface, replace(myosim, transform=tuple(np.diag([1.0, -1.0, 1.0, 1.0]).ravel())))

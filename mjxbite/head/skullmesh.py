@@ -73,6 +73,10 @@ class SkullMeshes:
     transform: tuple[float, ...] | None = None
     max_concavity_m: float = 0.006  # convex pieces may reach this far off the bone into free space
     max_pieces: int = 32  # per mesh
+    #: Add a capsule for the cervical spine, from the foramen magnum down to the neck cut (radius, m,
+    #: before scaling; 0: none). Skull meshes such as MyoSim's have no vertebrae, and the neck tissue
+    #: of a head mesh needs bone to be skinned to (the procedural skull has its spine capsule).
+    spine_radius_m: float = 0.015
 
     def sha256(self) -> str:
         """Digest of both mesh files (provenance in ``head.json``; part of a cached head's key)."""
@@ -292,8 +296,11 @@ def fit_skull_meshes(surface: HeadSurface, meshes: SkullMeshes) -> SkullFit:
     jaw_rest = jaw_at_rest(jaw.vertices)
     upper = _pieces("skull", skull.vertices, skull.faces, meshes, place, _UPPER_MASS_KG)
     mandible = _pieces("jaw", jaw_rest, jaw.faces, meshes, place, _MANDIBLE_MASS_KG)
+    spine = ()
+    if meshes.spine_radius_m > 0:
+        spine = (_spine(place(_foramen_magnum(skull, tmj_q)), scale * meshes.spine_radius_m, surface),)
     shape = SkullShape(
-        upper=tuple(p for p, _ in upper),
+        upper=tuple(p for p, _ in upper) + spine,
         mandible=tuple(p for p, _ in mandible),
         tmj_pos_m=_tuple3(tmj),
         tmj_axis=_tuple3(axis),
@@ -307,6 +314,40 @@ def fit_skull_meshes(surface: HeadSurface, meshes: SkullMeshes) -> SkullFit:
         concavity_upper_m=scale * max(c for _, c in upper),
         concavity_mandible_m=scale * max(c for _, c in mandible),
     )
+
+
+def _foramen_magnum(skull: trimesh.Trimesh, tmj_q: np.ndarray) -> np.ndarray:
+    """Where the spine meets the skull: the skull base at the mid-plane, behind the condyles.
+
+    The foramen magnum is a hole, so its centre is taken as the middle (in x) of the midline skull-base
+    vertices behind the TMJ that lie within 5 mm of the lowest of them.
+    """
+    v = skull.vertices
+    mid_y = 0.5 * (v[:, 1].min() + v[:, 1].max())
+    base = v[(np.abs(v[:, 1] - mid_y) < 0.008) & (v[:, 0] < tmj_q[0])]
+    if len(base) == 0:
+        raise SkullError(
+            "skull mesh: no skull base behind the condyles at the mid-plane (check --skull-forward)"
+        )
+    low = base[base[:, 2] < base[:, 2].min() + 0.005]
+    return np.array([0.5 * (low[:, 0].min() + low[:, 0].max()), mid_y, low[:, 2].min()])
+
+
+def _spine(top: np.ndarray, radius_m: float, surface: HeadSurface) -> SkullPart:
+    """A vertical capsule from the foramen magnum down to 10 mm above the head's underside there.
+
+    It is kept 2 mm behind the oral cavity's back wall (the spoon's deepest insertion must stay free),
+    which moves it back where a head's cavity reaches deeper than the skull's pharynx.
+    """
+    top = top.copy()
+    top[0] = min(top[0], -surface.cavity.depth_m - radius_m - 0.002)
+    v = surface.mesh.vertices
+    column = v[np.hypot(v[:, 0] - top[0], v[:, 1] - top[1]) < 0.03]
+    bottom_z = (column[:, 2].min() if len(column) else v[:, 2].min()) + 0.01 + radius_m
+    if bottom_z >= top[2]:
+        bottom_z = top[2] - radius_m  # a head without a neck: a stub under the skull base
+    fromto = (float(top[0]), float(top[1]), float(top[2]), float(top[0]), float(top[1]), float(bottom_z))
+    return SkullPart("spine", "capsule", (radius_m,), fromto=fromto, mass_kg=1e-4)
 
 
 def _pieces(
