@@ -154,7 +154,9 @@ def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, ship
     built = _cli("build", "--out", str(tmp_path / "default"))
     assert built.returncode == 0, built.stderr
     info = load_head(tmp_path / "default").info
-    assert abs(info["nvertex"] - shipped.info["nvertex"]) <= VERTEX_TOLERANCE * 342
+    # tetrahedralize guarantees the count within its tolerance of the target, not of the shipped head's
+    # own draw (366): a rebuild gave 317, 25 from the target but 49 from the shipped head.
+    assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
     assert info["source_sha256"] == shipped.info["source_sha256"]  # the same procedural surface
     # The tendon count follows fTetWild's mesh: rebuilds of the default gave 179 (shipped), 204, 206, 210
     # and 227 tendons, i.e. up to 27% above the shipped head; 25% made this test flaky.
