@@ -13,7 +13,7 @@ import pytest
 from mjxbite.config import default_config, load_config, with_overrides
 from mjxbite.engines.base import MAX_KINETIC_ENERGY_J, MAX_PENETRATION_M, readout_faults
 from mjxbite.engines.cpu import CpuEngine
-from mjxbite.metrics import SLOT_WIDTH
+from mjxbite.metrics import SLOT_WIDTH, reduce_readout
 from mjxbite.scene import scene_from_config
 from mjxbite.schema import Status
 from mjxbite.sweep import SweepInputError, validate_grid
@@ -54,15 +54,24 @@ def _plan(scene, n=300, points=(OPT, OPT)):
 # ---- readout detectors (synthetic sensordata: one trajectory per detector, the clean one stays ok) ----
 
 
+def _faults(data, layout):
+    return readout_faults(reduce_readout(data, layout, lip_zone_depth_m=0.012))
+
+
+def _one_contact(data, layout, b, t, dist):
+    """Slot 0 holds a contact at distance ``dist`` (every slot repeats the found count)."""
+    data[b, t, layout.contact_adr : layout.contact_adr + layout.contact_slots * SLOT_WIDTH : SLOT_WIDTH] = 1
+    data[b, t, layout.contact_adr + 4] = dist
+
+
 def test_readout_faults_each_detector(scene2ms):
     layout = scene2ms.layout
     data = np.zeros((4, 20, layout.nsensordata))
     data[1, 3, layout.jaw_adr] = np.nan
     data[2, 5, layout.kinetic_adr] = 2 * MAX_KINETIC_ENERGY_J
-    dist0 = layout.contact_adr + 4  # slot 0's dist
-    data[3, 7, dist0] = -2 * MAX_PENETRATION_M
-    data[3, 9, dist0 + 2 * SLOT_WIDTH] = np.inf  # a later, second fault: the first one wins
-    first, why = readout_faults(data, layout)
+    _one_contact(data, layout, 3, 7, -2 * MAX_PENETRATION_M)
+    data[3, 9, layout.contact_adr + 4 + 2 * SLOT_WIDTH] = np.inf  # a later, second fault: the first one wins
+    first, why = _faults(data, layout)
     assert first.tolist() == [-1, 3, 5, 7]
     assert why[0] == ""
     assert "NaN" in why[1]
@@ -73,8 +82,8 @@ def test_readout_faults_each_detector(scene2ms):
 def test_penetration_within_bound_is_not_a_fault(scene2ms):
     layout = scene2ms.layout
     data = np.zeros((1, 5, layout.nsensordata))
-    data[0, 2, layout.contact_adr + 4] = -0.5 * MAX_PENETRATION_M
-    first, _ = readout_faults(data, layout)
+    _one_contact(data, layout, 0, 2, -0.5 * MAX_PENETRATION_M)
+    first, _ = _faults(data, layout)
     assert first.tolist() == [-1]
 
 
