@@ -34,24 +34,22 @@ from mjxbite.head.tetra import TetError
 USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError, SkullError)
 
 
-def _triple(text: str) -> tuple[float, float, float]:
+def _numbers(text: str, count: int, what: str) -> tuple[float, ...]:
     try:
         values = tuple(float(x) for x in text.split(","))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}") from None
-    if len(values) != 3:
-        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}")
-    return values  # type: ignore[return-value]
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+    if len(values) != count:
+        raise argparse.ArgumentTypeError(f"expected {what}, got {len(values)} numbers in {text!r}")
+    return values
+
+
+def _triple(text: str) -> tuple[float, float, float]:
+    return _numbers(text, 3, "X,Y,Z (three numbers)")  # type: ignore[return-value]
 
 
 def _matrix(text: str) -> tuple[float, ...]:
-    try:
-        values = tuple(float(x) for x in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected 16 comma-separated numbers, got {text!r}") from None
-    if len(values) != 16:
-        raise argparse.ArgumentTypeError(f"expected 16 numbers (a row-major 4x4), got {len(values)}")
-    return values
+    return _numbers(text, 16, "16 comma-separated numbers (a row-major 4x4)")
 
 
 def _parser() -> argparse.ArgumentParser:
