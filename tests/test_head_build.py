@@ -22,7 +22,8 @@ from mjxbite.head import (
     load_head,
     load_surface,
 )
-from mjxbite.head.tetra import MIN_DIHEDRAL_DEG
+from mjxbite.head.build import neck_cut_vertices
+from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetMesh
 
 SHARED = Path(__file__).parents[1].parent / "shared"
 ICT_MESH = SHARED / "assets" / "heads" / "ict_facekit" / "ict_head_closed_jawOpen.stl"
@@ -192,3 +193,34 @@ def test_lip_landmarks_widen_for_a_coarse_mesh_and_fail_clearly_without_a_face()
     assert set(upper) <= {0, 1, 2, 3} and set(lower) <= {4, 5, 6, 7}
     with pytest.raises(HeadError, match="above and below the mouth"):
         _lip_vertices(TetMesh(above, np.array([[0, 1, 2, 3]])), 0.0125)
+
+
+# --- neck anchors ----------------------------------------------------------------------------------------
+
+
+def _shipped_tets() -> TetMesh:
+    model = mujoco.MjModel.from_xml_path(str(SHIPPED_DEFAULT_DIR / "head.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    adr, n = model.flex_vertadr[0], model.flex_vertnum[0]
+    elems = model.flex_elem[model.flex_elemdataadr[0] : model.flex_elemdataadr[0] + 4 * model.flex_elemnum[0]]
+    # MuJoCo stores the elements with the opposite winding to TetMesh's positive volumes.
+    return TetMesh(
+        data.flexvert_xpos[adr : adr + n].copy(), elems.reshape(-1, 4).astype(np.int64)[:, [0, 2, 1, 3]]
+    )
+
+
+def test_neck_anchors_follow_a_slanted_cut():
+    tets = _shipped_tets()
+    level = neck_cut_vertices(tets, 0.01)
+    # On the level cut of the procedural head: the vertices within 10 mm of the lowest point.
+    z = tets.vertices[:, 2]
+    assert set(level) == set(np.flatnonzero(z < z.min() + 0.01)) and len(level) > 20
+    # The same head cut at 30 deg (a scan's neck often is): the same vertices, where "lowest + 10 mm"
+    # would keep only the few at the low end of the slope.
+    a = np.radians(30.0)
+    tilt = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    slanted = TetMesh(tets.vertices @ tilt.T, tets.tets)
+    assert set(neck_cut_vertices(slanted, 0.01)) == set(level)
+    zs = slanted.vertices[:, 2]
+    assert len(np.flatnonzero(zs < zs.min() + 0.01)) < len(level) / 2

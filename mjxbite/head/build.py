@@ -33,6 +33,7 @@ __all__ = [
     "build_head",
     "default_head",
     "load_head",
+    "neck_cut_vertices",
     "write_head",
 ]
 
@@ -106,6 +107,38 @@ def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
 </mujoco>"""
 
 
+def neck_cut_vertices(tets: TetMesh, depth_m: float, *, max_tilt_deg: float = 60.0) -> np.ndarray:
+    """Vertices within ``depth_m`` of the neck cut, the flat face a head mesh ends in below.
+
+    The cut is found as the largest (by area) set of coplanar, downward-facing boundary triangles, so a
+    slanted cut (a scan or FLAME mesh cut at an angle across the neck) is anchored along its whole
+    plane; on a level cut this is "within ``depth_m`` of the lowest point". Without any downward
+    triangle the lowest points are used.
+    """
+    v = tets.vertices
+    p = v[tets.boundary_faces()]
+    normal = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    area = 0.5 * np.linalg.norm(normal, axis=1)
+    normal /= np.maximum(2.0 * area, 1e-300)[:, None]
+    centre = p.mean(axis=1)
+    down = np.flatnonzero(normal[:, 2] < -np.cos(np.radians(max_tilt_deg)))
+    if len(down) == 0:
+        return np.flatnonzero(v[:, 2] < v[:, 2].min() + depth_m)
+    # Coplanar with candidate i: normals within 10 deg, centres within 3 mm of its plane.
+    aligned = normal[down] @ normal[down].T > np.cos(np.radians(10.0))
+    offset = np.abs(
+        np.einsum("ijk,ik->ij", centre[down][None, :, :] - centre[down][:, None, :], normal[down])
+    )
+    members = aligned & (offset < 0.003)
+    best = members[int(np.argmax(members @ area[down]))]
+    weights = area[down][best]
+    plane_normal = weights @ normal[down][best]
+    plane_normal /= np.linalg.norm(plane_normal)
+    plane_point = weights @ centre[down][best] / weights.sum()
+    height = (v - plane_point) @ plane_normal  # 0 on the cut, negative inside the head
+    return np.flatnonzero(height > -depth_m)
+
+
 def _lip_vertices(tets: TetMesh, mouth_half_width_m: float) -> tuple[list[int], list[int]]:
     """The three boundary vertices nearest the mouth centre above and below it (for lip-gap checks).
 
@@ -157,7 +190,7 @@ def build_head(
     contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
     say(f"skinning: {len(contacts)} skull-flex contacts")
 
-    neck = np.where(tets.vertices[:, 2] < tets.vertices[:, 2].min() + options.neck_anchor_m)[0]
+    neck = neck_cut_vertices(tets, options.neck_anchor_m)
     vertex_ids = injective_nearest(contacts, tets.vertices)
     # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
     extra = np.array([i for i in neck if i not in set(vertex_ids.tolist())], dtype=np.int64)

@@ -48,11 +48,17 @@ class TetMesh:
     def nvert(self) -> int:
         return len(self.vertices)
 
+    def boundary_faces(self) -> np.ndarray:
+        """Boundary triangles (faces used by exactly one tet), (f, 3), wound with outward normals."""
+        faces = self.tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3)
+        _, inverse, counts = np.unique(
+            np.sort(faces, axis=1), axis=0, return_inverse=True, return_counts=True
+        )
+        return faces[counts[inverse.ravel()] == 1]
+
     def boundary_vertices(self) -> np.ndarray:
-        """Indices of vertices on the boundary surface (faces used by exactly one tet)."""
-        faces = np.sort(self.tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-        uniq, counts = np.unique(faces, axis=0, return_counts=True)
-        return np.unique(uniq[counts == 1])
+        """Indices of vertices on the boundary surface."""
+        return np.unique(self.boundary_faces())
 
 
 @dataclass(frozen=True)
