@@ -21,8 +21,9 @@ from mjxbite.head import (
     default_head,
     load_head,
     load_surface,
+    procedural_head,
 )
-from mjxbite.head.build import neck_cut_vertices
+from mjxbite.head.build import neck_cut_normal, neck_cut_vertices
 from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetMesh
 
 SHARED = Path(__file__).parents[1].parent / "shared"
@@ -211,8 +212,8 @@ def _shipped_tets() -> TetMesh:
 
 
 def test_neck_anchors_follow_a_slanted_cut():
-    tets = _shipped_tets()
-    level = neck_cut_vertices(tets, 0.01)
+    tets, surface = _shipped_tets(), procedural_head().mesh
+    level = neck_cut_vertices(tets, 0.01, neck_cut_normal(surface))
     # On the level cut of the procedural head: the vertices within 10 mm of the lowest point.
     z = tets.vertices[:, 2]
     assert set(level) == set(np.flatnonzero(z < z.min() + 0.01)) and len(level) > 20
@@ -220,7 +221,11 @@ def test_neck_anchors_follow_a_slanted_cut():
     # would keep only the few at the low end of the slope.
     a = np.radians(30.0)
     tilt = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+    slanted_surface = surface.copy()
+    slanted_surface.vertices = surface.vertices @ tilt.T
+    normal = neck_cut_normal(slanted_surface)
+    np.testing.assert_allclose(normal, tilt @ [0.0, 0.0, -1.0], atol=1e-3)
     slanted = TetMesh(tets.vertices @ tilt.T, tets.tets)
-    assert set(neck_cut_vertices(slanted, 0.01)) == set(level)
+    assert set(neck_cut_vertices(slanted, 0.01, normal)) == set(level)
     zs = slanted.vertices[:, 2]
     assert len(np.flatnonzero(zs < zs.min() + 0.01)) < len(level) / 2

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+import trimesh
 
 from mjxbite import __version__
 from mjxbite.head.skinning import TendonMaterial, add_tendons, detect_skull_contacts, injective_nearest
@@ -33,6 +34,7 @@ __all__ = [
     "build_head",
     "default_head",
     "load_head",
+    "neck_cut_normal",
     "neck_cut_vertices",
     "write_head",
 ]
@@ -107,23 +109,20 @@ def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
 </mujoco>"""
 
 
-def neck_cut_vertices(tets: TetMesh, depth_m: float, *, max_tilt_deg: float = 60.0) -> np.ndarray:
-    """Vertices within ``depth_m`` of the neck cut, the flat face a head mesh ends in below.
+def neck_cut_normal(surface: trimesh.Trimesh, *, max_tilt_deg: float = 60.0) -> np.ndarray:
+    """Outward normal of the neck cut, the flat face a head surface ends in below; -z if there is none.
 
-    The cut is found as the largest (by area) set of coplanar, downward-facing boundary triangles, so a
-    slanted cut (a scan or FLAME mesh cut at an angle across the neck) is anchored along its whole
-    plane; on a level cut this is "within ``depth_m`` of the lowest point". Without any downward
-    triangle the lowest points are used.
+    The cut is the largest (by area) set of coplanar, downward-facing triangles whose plane passes
+    through the surface's lowest point (so not the palate or the underside of the nose). It is read off
+    the surface, where the cut is crisp: a coarse tet mesh rounds it into facets.
     """
-    v = tets.vertices
-    p = v[tets.boundary_faces()]
-    normal = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    area = 0.5 * np.linalg.norm(normal, axis=1)
-    normal /= np.maximum(2.0 * area, 1e-300)[:, None]
-    centre = p.mean(axis=1)
-    down = np.flatnonzero(normal[:, 2] < -np.cos(np.radians(max_tilt_deg)))
+    v, normal, area = surface.vertices, surface.face_normals, surface.area_faces
+    centre = surface.triangles_center
+    lowest = v[np.argmin(v[:, 2])]
+    through_lowest = np.abs(np.einsum("ij,ij->i", lowest - centre, normal)) < 0.003
+    down = np.flatnonzero((normal[:, 2] < -np.cos(np.radians(max_tilt_deg))) & through_lowest)
     if len(down) == 0:
-        return np.flatnonzero(v[:, 2] < v[:, 2].min() + depth_m)
+        return np.array([0.0, 0.0, -1.0])
     # Coplanar with candidate i: normals within 10 deg, centres within 3 mm of its plane.
     aligned = normal[down] @ normal[down].T > np.cos(np.radians(10.0))
     offset = np.abs(
@@ -131,12 +130,18 @@ def neck_cut_vertices(tets: TetMesh, depth_m: float, *, max_tilt_deg: float = 60
     )
     members = aligned & (offset < 0.003)
     best = members[int(np.argmax(members @ area[down]))]
-    weights = area[down][best]
-    plane_normal = weights @ normal[down][best]
-    plane_normal /= np.linalg.norm(plane_normal)
-    plane_point = weights @ centre[down][best] / weights.sum()
-    height = (v - plane_point) @ plane_normal  # 0 on the cut, negative inside the head
-    return np.flatnonzero(height > -depth_m)
+    plane_normal = area[down][best] @ normal[down][best]
+    return plane_normal / np.linalg.norm(plane_normal)
+
+
+def neck_cut_vertices(tets: TetMesh, depth_m: float, cut_normal: np.ndarray) -> np.ndarray:
+    """Vertices within ``depth_m`` of the tet mesh's extreme along the neck cut's outward normal.
+
+    A slanted cut (scans and FLAME meshes are often cut at an angle across the neck) is anchored along
+    its whole face; on a level cut (normal -z) this is "within ``depth_m`` of the lowest point".
+    """
+    height = tets.vertices @ np.asarray(cut_normal, float)
+    return np.flatnonzero(height > height.max() - depth_m)
 
 
 def _lip_vertices(tets: TetMesh, mouth_half_width_m: float) -> tuple[list[int], list[int]]:
@@ -190,7 +195,7 @@ def build_head(
     contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
     say(f"skinning: {len(contacts)} skull-flex contacts")
 
-    neck = neck_cut_vertices(tets, options.neck_anchor_m)
+    neck = neck_cut_vertices(tets, options.neck_anchor_m, neck_cut_normal(surface.mesh))
     vertex_ids = injective_nearest(contacts, tets.vertices)
     # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
     extra = np.array([i for i in neck if i not in set(vertex_ids.tolist())], dtype=np.int64)
