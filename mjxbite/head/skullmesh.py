@@ -23,7 +23,14 @@ from scipy.spatial import cKDTree
 
 from mjxbite.head.convex import convex_decomposition
 from mjxbite.head.skull import SkullPart, SkullShape
-from mjxbite.head.surface import HeadSurface, SurfaceError, axis_matrix, read_mesh, unit_scale
+from mjxbite.head.surface import (
+    HeadSurface,
+    SurfaceError,
+    axis_matrix,
+    read_mesh,
+    to_mouth_axes,
+    unit_scale,
+)
 
 __all__ = [
     "SkullError",
@@ -241,7 +248,7 @@ def fit_skull_meshes(surface: HeadSurface, meshes: SkullMeshes) -> SkullFit:
     rot_file = axis_matrix(meshes.up, meshes.forward)
     to_metric = unit_scale(meshes.units)
     if meshes.tmj is not None:
-        tmj_q = (np.asarray(meshes.tmj, float) * to_metric) @ rot_file.T
+        tmj_q = to_mouth_axes(meshes.tmj, units=meshes.units, up=meshes.up, forward=meshes.forward)
     else:
         tmj_q = marks.condyles.mean(axis=0)
     axis_q = marks.condyles[0] - marks.condyles[1]

@@ -26,6 +26,7 @@ __all__ = [
     "load_surface",
     "procedural_head",
     "read_mesh",
+    "to_mouth_axes",
     "unit_scale",
 ]
 
@@ -231,8 +232,6 @@ def load_surface(
     """
     path = Path(path)
     mesh = read_mesh(path, units=units, up=up, forward=forward)
-    rot = axis_matrix(up, forward)
-    scale = _UNIT_SCALE[units]
     size = float(np.max(mesh.extents))
     if not _HEAD_SIZE_RANGE_M[0] <= size <= _HEAD_SIZE_RANGE_M[1]:
         raise SurfaceError(
@@ -241,7 +240,10 @@ def load_surface(
         )
     _repair(mesh, path)
 
-    landmark = (np.asarray(mouth, float) * scale) @ rot.T if mouth is not None else _find_mouth(mesh)
+    if mouth is not None:
+        landmark = to_mouth_axes(mouth, units=units, up=up, forward=forward)
+    else:
+        landmark = _find_mouth(mesh)
     mesh.apply_translation(-landmark)
     cavity = cavity or CavityShape()
     if cavity_depth_m(mesh) < 0.8 * cavity.depth_m:
@@ -257,8 +259,10 @@ def read_mesh(path: str | Path, *, units: str = "m", up: str = "y", forward: str
     coordinates, unknown units or bad axes raise :class:`SurfaceError` naming the file.
     """
     path = Path(path)
-    if units not in _UNIT_SCALE:
-        raise SurfaceError(f"{path}: units must be one of {sorted(_UNIT_SCALE)}, got {units!r}")
+    try:
+        unit_scale(units)
+    except SurfaceError as exc:
+        raise SurfaceError(f"{path}: {exc}") from None
     if not path.is_file():
         raise SurfaceError(f"{path}: no such mesh file")
     try:
@@ -270,9 +274,13 @@ def read_mesh(path: str | Path, *, units: str = "m", up: str = "y", forward: str
         raise SurfaceError(f"{path}: the mesh is empty (no triangles)")
     if not np.isfinite(loaded.vertices).all():
         raise SurfaceError(f"{path}: the mesh has NaN or infinite vertex coordinates")
-    rot = axis_matrix(up, forward)
-    verts = (loaded.vertices * _UNIT_SCALE[units]) @ rot.T
+    verts = to_mouth_axes(loaded.vertices, units=units, up=up, forward=forward)
     return trimesh.Trimesh(verts, loaded.faces, process=True)
+
+
+def to_mouth_axes(points: np.ndarray, *, units: str, up: str, forward: str) -> np.ndarray:
+    """File coordinates (..., 3) in ``units`` -> metres along the mouth frame's axes (origin unchanged)."""
+    return (np.asarray(points, float) * unit_scale(units)) @ axis_matrix(up, forward).T
 
 
 def unit_scale(units: str) -> float:
