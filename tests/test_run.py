@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from timings import timing_toml
 
 from mjxbite.config import parse_config
 from mjxbite.engines.cpu import CpuEngine
@@ -11,20 +12,12 @@ from mjxbite.scene import scene_from_config
 from mjxbite.schema import METRIC_NAMES
 from mjxbite.sweep import simulate_points
 
-TINY = """name = "tiny_run"
+TINY = f"""name = "tiny_run"
 [head]
 vertices = 342
 [scene]
 timestep_s = 2e-3
-[timing]
-settle_s = 0.05
-approach_speed_m_s = 0.3
-exit_speed_m_s = 0.3
-rotate_speed_deg_s = 90.0
-min_segment_s = 0.05
-close_s = 0.2
-bite_hold_s = 0.1
-[run]
+{timing_toml()}[run]
 engine = "cpu"
 workers = 1
 """

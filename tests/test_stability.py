@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from timings import TINY_TIMING
 
 from mjxbite.config import default_config, load_config, with_overrides
 from mjxbite.engines.base import MAX_KINETIC_ENERGY_J, MAX_PENETRATION_M, readout_faults
@@ -152,15 +153,7 @@ def test_reduced_extremes_run_to_completion():
     and the dt 5 ms variant. Every simulated trajectory is ok with finite metrics, or labelled with its
     failing step; d=120 is an input error row, never simulated."""
     cfg = with_overrides(load_config(EXTREMES), {"scene.timestep_s": 2e-3})
-    timing = {
-        **FAST_TIMING,
-        "settle_s": 0.05,
-        "close_s": 0.2,
-        "bite_hold_s": 0.1,
-        "approach_speed_m_s": 0.3,
-        "exit_speed_m_s": 0.3,
-        "rotate_speed_deg_s": 90.0,
-    }
+    timing = {**FAST_TIMING, **TINY_TIMING}
     points = [(130.0, 70.0, 90.0, 10.0), (80.0, 100.0, 120.0, 40.0), (90.0, 120.0, 90.0, 10.0)]
     frame = run_stability(
         cfg, points=points, timing=timing, variants=["extremes", "dt5ms"], workers=2, log=None

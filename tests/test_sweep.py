@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from timings import timing_toml
 
 from mjxbite import store
 from mjxbite.config import config_to_toml, load_config, parse_config
@@ -36,15 +37,7 @@ material_convention = "mujoco3"
 [scene]
 tier = "mocap"
 timestep_s = 2e-3
-[timing]
-settle_s = 0.05
-approach_speed_m_s = 0.3
-exit_speed_m_s = 0.3
-rotate_speed_deg_s = 90.0
-min_segment_s = 0.05
-close_s = 0.2
-bite_hold_s = 0.1
-[run]
+{timing_toml()}[run]
 engine = "cpu"
 workers = 2
 {extra}

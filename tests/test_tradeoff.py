@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from timings import TINY_TIMING
 
 from mjxbite import tradeoff
 from mjxbite.config import default_config, with_overrides
@@ -82,15 +83,7 @@ def test_presets_are_valid_overrides():
 def test_tiny_study_and_outputs(tmp_path):
     """The tier knob on a 3-point panel at dt 2 ms with a very short timing: the reference (soft mocap)
     is simulated once (the soft-mocap setting reuses it: zero error, rank 1), the rigid head differs."""
-    timing = {
-        **tradeoff.FAST_TIMING,
-        "settle_s": 0.05,
-        "close_s": 0.2,
-        "bite_hold_s": 0.1,
-        "approach_speed_m_s": 0.3,
-        "exit_speed_m_s": 0.3,
-        "rotate_speed_deg_s": 90.0,
-    }
+    timing = {**tradeoff.FAST_TIMING, **TINY_TIMING}
     base = with_overrides(default_config(), {"scene.timestep_s": 2e-3})
     frame = run_study("cpu", "small", ["tier"], base=base, timing=timing, workers=2, log=None)
     assert frame["setting"].tolist() == ["reference", "soft mocap", "rigid"]

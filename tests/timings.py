@@ -1,0 +1,23 @@
+"""Bite timings shared by the test modules that simulate whole bites at dt 2 ms (imported as a plain
+module: pytest puts ``tests/`` on the path). One definition, so a test that changes the timing changes
+it everywhere it is shared."""
+
+from __future__ import annotations
+
+#: Overrides of the short test timing (``mjxbite.trajectory.SHORT_TIMING``): ~1 s of simulated time a bite.
+TINY_TIMING: dict[str, float] = {
+    "settle_s": 0.05,
+    "close_s": 0.2,
+    "bite_hold_s": 0.1,
+    "approach_speed_m_s": 0.3,
+    "exit_speed_m_s": 0.3,
+    "rotate_speed_deg_s": 90.0,
+}
+
+#: The same for config files, which also shorten the minimum segment.
+TINY_CONFIG_TIMING: dict[str, float] = {**TINY_TIMING, "min_segment_s": 0.05}
+
+
+def timing_toml(timing: dict[str, float] = TINY_CONFIG_TIMING) -> str:
+    """A ``[timing]`` TOML section."""
+    return "[timing]\n" + "".join(f"{key} = {value!r}\n" for key, value in timing.items())
