@@ -8,18 +8,17 @@ __all__ = ["NREDUCED", "advance", "apply_inputs", "apply_mocap", "readout_addres
 
 #: Columns of the reduced record (``mjxbite.metrics.REDUCED_COLUMNS``), as Warp compile-time constants.
 NREDUCED = len(REDUCED)
-_C = {name: wp.constant(i) for name, i in REDUCED.items()}
-_FORCE_MEAN = _C["force_mean_n"]
-_FORCE_SUM = _C["force_sum_n"]
-_COUNT = _C["contact_count"]
-_MAX_FORCE = _C["max_contact_force_n"]
-_NET = _C["net_force_x_n"]
-_LIP = _C["lip_force_n"]
-_JAW = _C["jaw_angle_rad"]
-_TIP = _C["tip_x_m"]
-_KINETIC = _C["kinetic_energy_j"]
-_MIN_DIST = _C["min_contact_dist_m"]
-_FINITE = _C["finite"]
+_FORCE_MEAN = wp.constant(REDUCED["force_mean_n"])
+_FORCE_SUM = wp.constant(REDUCED["force_sum_n"])
+_COUNT = wp.constant(REDUCED["contact_count"])
+_MAX_FORCE = wp.constant(REDUCED["max_contact_force_n"])
+_NET = wp.constant(REDUCED["net_force_x_n"])
+_LIP = wp.constant(REDUCED["lip_force_n"])
+_JAW = wp.constant(REDUCED["jaw_angle_rad"])
+_TIP = wp.constant(REDUCED["tip_x_m"])
+_KINETIC = wp.constant(REDUCED["kinetic_energy_j"])
+_MIN_DIST = wp.constant(REDUCED["min_contact_dist_m"])
+_FINITE = wp.constant(REDUCED["finite"])
 _SLOT_WIDTH = wp.constant(SLOT_WIDTH)
 
 
