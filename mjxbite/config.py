@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from mjxbite.head.mass import MASS_DISTRIBUTIONS
 from mjxbite.head.skinning import TendonMaterial
 from mjxbite.schema import PARAMETER_NAMES
 from mjxbite.trajectory import TrajectoryTiming, validate_parameters
@@ -292,7 +293,10 @@ class HeadConfig:
     vertices: int = _f(342, lo=50, hi=100_000)  # surface vertices after simplification (paper: 342)
     young_pa: float = _f(5e4, lo=0.0, lo_open=True)
     poisson: float = _f(0.4, lo=0.0, hi=0.5, lo_open=True, hi_open=True)
-    mass_kg: float = _f(5.0, lo=0.0, lo_open=True)  # spread evenly over the vertices (paper: 5 kg)
+    mass_kg: float = _f(5.0, lo=0.0, lo_open=True)  # total head mass (paper: 5 kg)
+    #: How mass_kg is shared among the vertices: "built" keeps the head folder's own choice (the shipped
+    #: head's is "even", the paper's), or "even" / "volume" (mjxbite.head.mass) override it.
+    mass_distribution: str = _f("built", choices=("built", *MASS_DISTRIBUTIONS))
     material_convention: str = _f("mujoco3", choices=tuple(MATERIAL_CONVENTIONS))
     tendon_stiffness: float = _f(TendonMaterial.stiffness_n_per_m, lo=0.0)  # N/m per skin-skull tendon
     tendon_damping: float = _f(TendonMaterial.damping_ns_per_m, lo=0.0)  # N s/m per tendon

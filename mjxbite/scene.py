@@ -457,8 +457,14 @@ def scene_from_config(cfg: SweepConfig) -> Scene:
     hc = cfg.head
     head = default_head(HeadOptions(vertices=hc.vertices)) if hc.source == "default" else load_head(hc.source)
     young, poisson = hc.effective_material()
-    base = SoftMaterial()
-    material = SoftMaterial(young_pa=young, poisson=poisson, mass_kg=hc.mass_kg, damping=base.damping)
+    built = head.info["material"].get("mass_distribution", SoftMaterial.mass_distribution)
+    material = SoftMaterial(
+        young_pa=young,
+        poisson=poisson,
+        mass_kg=hc.mass_kg,
+        damping=SoftMaterial.damping,
+        mass_distribution=built if hc.mass_distribution == "built" else hc.mass_distribution,
+    )
     tendon = TendonMaterial(hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m)
     head = with_material(head, material, tendon)
     # SceneConfig's fields are SceneOptions' minus the spoon, which a config does not change.

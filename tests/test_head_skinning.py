@@ -16,10 +16,11 @@ from mjxbite.head import (
     fit_skull,
     injective_nearest,
     procedural_head,
+    proximity_order,
     tetrahedralize,
 )
 from mjxbite.head.build import HEAD_BITS, _flexcomp_xml
-from mjxbite.head.skull import add_skull
+from mjxbite.head.skull import add_skull, head_dimensions
 
 # --- the map on small point sets ------------------------------------------------------------------------
 
@@ -55,6 +56,24 @@ def test_ties_go_to_the_lowest_index():
     assert ids.tolist() == [0, 1, 2]
 
 
+def test_proximity_order_lets_the_nearer_contact_have_a_contested_vertex():
+    # The upper skull's contact (listed first) and the mandible's both want vertex 0, the mandible's from
+    # nearer; in the listed order the mandible's would be sent to the far vertex 1.
+    vertices = np.array([[0, 0, 0], [3, 0, 0]], float)
+    contacts = np.array([[0.4, 0, 0], [0.1, 0, 0]])
+    assert injective_nearest(contacts, vertices).tolist() == [0, 1]
+    order = proximity_order(contacts, vertices)
+    assert order.tolist() == [1, 0]
+    assert injective_nearest(contacts[order], vertices).tolist() == [0, 1]  # mandible -> 0, skull -> 1
+
+
+def test_proximity_order_is_stable_on_ties():
+    vertices = np.array([[0, 0, 0], [1, 0, 0]], float)
+    contacts = np.array([[0.5, 0, 0], [0.25, 0, 0], [0.5, 0, 0], [0.75, 0, 0]])
+    assert proximity_order(contacts, vertices).tolist() == [1, 3, 0, 2]
+    assert proximity_order(np.zeros((0, 3)), vertices).shape == (0,)
+
+
 def test_more_contacts_than_vertices_fails_clearly():
     with pytest.raises(SkinningError, match="3 skull contacts but only 2 flex vertices"):
         injective_nearest(np.zeros((3, 3)), np.eye(3)[:2])
@@ -75,7 +94,7 @@ def coarse():
 
 def _unskinned(surface, tets: TetMesh) -> mujoco.MjModel:
     spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, HeadOptions().material))
-    add_skull(spec, fit_skull(surface.mesh.extents), surface.rest_jaw_deg, collision_bits=HEAD_BITS)
+    add_skull(spec, fit_skull(head_dimensions(surface.mesh)), surface.rest_jaw_deg, collision_bits=HEAD_BITS)
     return spec.compile()
 
 

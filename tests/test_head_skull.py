@@ -1,4 +1,4 @@
-"""User skull meshes: convex decomposition, input checks, and a head on the OpenSim (MyoSim) skull."""
+"""The skull: the procedural fit, and user skull meshes (convex decomposition, input checks, MyoSim)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ from scipy.spatial import ConvexHull, cKDTree
 from mjxbite.head import MAX_REST_SAG_M, check_head, load_head, procedural_head
 from mjxbite.head.build import SKULL_BITS
 from mjxbite.head.convex import convex_decomposition, points_in_hulls
+from mjxbite.head.skull import SkullShape, fit_skull, head_dimensions
 from mjxbite.head.skullmesh import SkullError, SkullMeshes, fit_skull_meshes, load_skull_meshes
 from mjxbite.head.surface import axis_matrix
 
@@ -41,6 +42,34 @@ CORRIDOR = np.stack(
     ),
     axis=-1,
 ).reshape(-1, 3)
+
+# --- the procedural skull's fit ------------------------------------------------------------------------
+
+
+def test_procedural_skull_fits_the_face_not_a_scans_shoulders():
+    head = procedural_head().mesh
+    # The default layout was drawn for the procedural head: it is fitted to it unchanged.
+    fitted = fit_skull(head_dimensions(head))
+    for part, drawn in zip(fitted.mandible, SkullShape().mandible, strict=True):
+        np.testing.assert_allclose(part.fromto, drawn.fromto, atol=1e-5)
+    # Shoulders (a wide slab below the chin, as where a scanned neck flares) and ears (flaps behind the
+    # cheeks) widen the bounding box by half, not the face: the mandible keeps its span.
+    low = head.vertices[:, 2].min()
+    shoulders = trimesh.creation.box(extents=[0.10, 0.24, 0.02], transform=_moved(-0.10, 0.0, low))
+    ears = [
+        trimesh.creation.box(extents=[0.03, 0.02, 0.05], transform=_moved(-0.12, y, 0.03))
+        for y in (-0.08, 0.08)
+    ]
+    scan = trimesh.util.concatenate([head, shoulders, *ears])
+    assert scan.extents[1] > 1.5 * head.extents[1]
+    np.testing.assert_allclose(head_dimensions(scan), head_dimensions(head), rtol=1e-9)
+
+
+def _moved(x: float, y: float, z: float) -> np.ndarray:
+    matrix = np.eye(4)
+    matrix[:3, 3] = [x, y, z]
+    return matrix
+
 
 # --- convex decomposition on a synthetic U (no assets needed) ------------------------------------------
 

@@ -184,3 +184,34 @@ def test_implicitfast_with_flex_is_refused(head, tier):
 def test_auto_integrator_is_discrete_for_flex_and_implicitfast_without(head, tier, expected):
     # implicitfast is what MJX-JAX runs: a rigid-tier config needs no integrator line to get the mjx engine.
     assert build_scene(head, SceneOptions(tier=tier)).model.opt.integrator == expected
+
+
+def _vertex_masses(scene) -> np.ndarray:
+    model = scene.model
+    return model.body_mass[[model.body(f"head_{i}").id for i in range(scene.head_info["nvertex"])]]
+
+
+def test_config_mass_distribution_keeps_the_heads_own_or_overrides_it(head, tmp_path):
+    from mjxbite.config import default_config, with_overrides
+    from mjxbite.head.build import SoftMaterial, write_head
+    from mjxbite.head.material import with_material
+    from mjxbite.head.skinning import TendonMaterial
+    from mjxbite.scene import scene_from_config
+
+    # "built" (the default) on the shipped head: the paper's even share.
+    even = _vertex_masses(scene_from_config(default_config()))
+    assert np.ptp(even) < 1e-12 and even.sum() == pytest.approx(5.0)
+    # Overridden by the config ...
+    volume = _vertex_masses(
+        scene_from_config(with_overrides(default_config(), {"head.mass_distribution": "volume"}))
+    )
+    assert volume.sum() == pytest.approx(5.0) and volume.max() > 5 * volume.min()
+    # ... or kept from a head folder built with it.
+    folder = write_head(
+        with_material(
+            head, dataclasses.replace(SoftMaterial(), mass_distribution="volume"), TendonMaterial()
+        ),
+        tmp_path / "volume_head",
+    )
+    built = _vertex_masses(scene_from_config(with_overrides(default_config(), {"head.source": str(folder)})))
+    np.testing.assert_allclose(built, volume, rtol=1e-6)

@@ -17,8 +17,14 @@ from mjxbite.head.build import (
     write_head,
 )
 from mjxbite.head.check import MAX_REST_SAG_M, MIN_LIP_OPENING_M, HeadCheck, check_head, lip_gap_m
-from mjxbite.head.skinning import SkinningError, TendonMaterial, detect_skull_contacts, injective_nearest
-from mjxbite.head.skull import JawActuator, SkullPart, SkullShape, fit_skull
+from mjxbite.head.skinning import (
+    SkinningError,
+    TendonMaterial,
+    detect_skull_contacts,
+    injective_nearest,
+    proximity_order,
+)
+from mjxbite.head.skull import JawActuator, SkullPart, SkullShape, fit_skull, head_dimensions
 from mjxbite.head.skullmesh import SkullError, SkullFit, SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import (
     CavityShape,
@@ -64,7 +70,9 @@ __all__ = [
     "detect_skull_contacts",
     "fit_skull",
     "fit_skull_meshes",
+    "head_dimensions",
     "injective_nearest",
+    "proximity_order",
     "lip_gap_m",
     "load_head",
     "load_surface",

@@ -2,6 +2,7 @@
 
     python -m mjxbite.head build --out DIR [--mesh PATH --units m --up y --forward z --mouth X,Y,Z]
                                  [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
+                                 [--mass-distribution even|volume] [--envelope-mm MM]
                                  [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44]
@@ -15,6 +16,11 @@ fixes the scale, ``--tmj`` the hinge centre (skull files' coordinates and units)
 opening the jaw mesh is drawn at, ``--skull-transform`` (16 numbers, row-major) the whole placement from
 the files' coordinates to the mouth frame in metres.
 
+``--mass-distribution volume`` shares the mass by element volume instead of evenly (the paper): a
+scanned head's thin parts (lips, ears, a neck flap) then no longer sag under an even share of 5 kg.
+``--envelope-mm 2`` lets fTetWild move a detailed scan's surface by up to 2 mm, which meshes it tens of
+times faster and with better elements than its default (~0.4 mm).
+
 Only parses arguments and calls library functions; user errors print one ``error: ...`` line and exit 2.
 """
 
@@ -26,6 +32,7 @@ import time
 from dataclasses import replace
 
 from mjxbite.head.build import HeadError, HeadOptions, SoftMaterial, build_head, load_head, write_head
+from mjxbite.head.mass import MASS_DISTRIBUTIONS
 from mjxbite.head.skinning import SkinningError
 from mjxbite.head.skullmesh import SkullError, SkullMeshes
 from mjxbite.head.surface import HeadShape, SurfaceError, load_surface, procedural_head
@@ -67,6 +74,17 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--young", type=float, default=SoftMaterial().young_pa, help="Young's modulus (Pa)")
     b.add_argument("--poisson", type=float, default=SoftMaterial().poisson, help="Poisson ratio (0, 0.5)")
     b.add_argument(
+        "--mass-distribution",
+        default=SoftMaterial().mass_distribution,
+        choices=list(MASS_DISTRIBUTIONS),
+        help="share the mass evenly over the vertices (the paper) or by element volume (scanned heads)",
+    )
+    b.add_argument(
+        "--envelope-mm",
+        type=float,
+        help="how far the tet surface may stray from the mesh (default: fTetWild's, ~0.4 mm); ~2 for scans",
+    )
+    b.add_argument(
         "--rest-jaw-deg", type=float, default=HeadShape().rest_jaw_deg, help="jaw opening the mesh shows"
     )
     b.add_argument("--skull", help="upper skull mesh (OBJ/STL/PLY); default: the procedural skull")
@@ -96,6 +114,8 @@ def _build(args: argparse.Namespace) -> int:
         raise HeadError(f"--poisson {args.poisson:g} is out of range (0, 0.5)")
     if args.young <= 0:
         raise HeadError(f"--young {args.young:g} must be positive (Pa)")
+    if args.envelope_mm is not None and not args.envelope_mm > 0:
+        raise HeadError(f"--envelope-mm {args.envelope_mm:g} must be positive")
     if args.mesh:
         _say(f"loading {args.mesh}")
         surface = load_surface(
@@ -109,8 +129,15 @@ def _build(args: argparse.Namespace) -> int:
     else:
         _say("generating the procedural head surface")
         surface = procedural_head(replace(HeadShape(), rest_jaw_deg=args.rest_jaw_deg))
-    material = replace(SoftMaterial(), young_pa=args.young, poisson=args.poisson)
-    options = HeadOptions(vertices=args.vertices, material=material, skull_meshes=_skull_meshes(args))
+    material = replace(
+        SoftMaterial(), young_pa=args.young, poisson=args.poisson, mass_distribution=args.mass_distribution
+    )
+    options = HeadOptions(
+        vertices=args.vertices,
+        material=material,
+        skull_meshes=_skull_meshes(args),
+        envelope_m=None if args.envelope_mm is None else args.envelope_mm / 1000.0,
+    )
     head = build_head(surface, options, progress=_say)
     out = write_head(head, args.out)
     _say(f"wrote {out}/head.xml, head.json, surface.stl in {time.perf_counter() - t0:.1f} s")
@@ -158,11 +185,13 @@ def _check(args: argparse.Namespace) -> int:
         ("finite (no NaN)", "yes" if result.finite else "NO", "yes"),
         ("MuJoCo warnings", ", ".join(f"{k}={v}" for k, v in result.warnings.items()) or "none", "none"),
         ("rest sag (mm)", f"{1000 * result.rest_sag_m:.2f}", f"< {1000 * MAX_REST_SAG_M:.1f}"),
+        ("  at (mm, mouth frame)", ", ".join(f"{1000 * x:.0f}" for x in result.rest_sag_at_m), ""),
         ("lip gap rest (mm)", f"{1000 * result.lip_gap_rest_m:.1f}", ""),
         ("lip gap closed (mm)", f"{1000 * result.lip_gap_closed_m:.1f}", ""),
         ("lip gap open (mm)", f"{1000 * result.lip_gap_open_m:.1f}", ""),
         ("lip opening (mm)", f"{1000 * opening:.1f}", f"> {1000 * MIN_LIP_OPENING_M:.1f}"),
         ("return after cycle (mm)", f"{1000 * result.returned_m:.2f}", ""),
+        ("elements inverted after cycle", f"{result.inverted_elements}", "0"),
         ("speed (steps/s)", f"{result.steps_per_s:.0f}", ""),
     ]
     width = max(len(r[0]) for r in rows)
@@ -170,6 +199,17 @@ def _check(args: argparse.Namespace) -> int:
     for name, value, bound in rows:
         print(f"{name:<{width}}  {value:>{vwidth}}  {bound}")
     print("OK" if result.ok else "FAIL")
+    if result.inverted_elements:
+        print(
+            "hint: closing the jaw crushed elements inside out and they stayed so; fTetWild's mesh differs "
+            "per build, so rebuild, or build more --vertices"
+        )
+    even = head.info.get("material", {}).get("mass_distribution", "even") == "even"
+    if result.rest_sag_m >= MAX_REST_SAG_M and even:
+        print(
+            "hint: the mass is shared evenly over the vertices, so thin parts far from bone (lips, ears, "
+            "a neck flap) carry as much as the rest; rebuild with --mass-distribution volume"
+        )
     return 0 if result.ok else 1
 
 

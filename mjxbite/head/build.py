@@ -18,8 +18,15 @@ import numpy as np
 import trimesh
 
 from mjxbite import __version__
-from mjxbite.head.skinning import TendonMaterial, add_tendons, detect_skull_contacts, injective_nearest
-from mjxbite.head.skull import SkullShape, add_skull, fit_skull
+from mjxbite.head.mass import MASS_DISTRIBUTIONS, set_vertex_masses
+from mjxbite.head.skinning import (
+    TendonMaterial,
+    add_tendons,
+    detect_skull_contacts,
+    injective_nearest,
+    proximity_order,
+)
+from mjxbite.head.skull import SkullShape, add_skull, fit_skull, head_dimensions
 from mjxbite.head.skullmesh import SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import HeadSurface, procedural_head
 from mjxbite.head.tetra import TetMesh, tet_quality, tetrahedralize
@@ -58,6 +65,16 @@ class SoftMaterial:
     poisson: float = 0.4
     mass_kg: float = 5.0
     damping: float = 1e-3  # flex elasticity damping (s): mild, to bleed off element-scale ringing
+    #: How ``mass_kg`` is shared among the vertices (``mjxbite.head.mass``): "even" as in the paper, or
+    #: "volume" (lumped by element volume), which keeps thin parts of a scanned head from sagging.
+    mass_distribution: str = "even"
+
+    def __post_init__(self) -> None:
+        if self.mass_distribution not in MASS_DISTRIBUTIONS:
+            raise HeadError(
+                f"unknown mass distribution {self.mass_distribution!r}; "
+                f"choose one of {', '.join(MASS_DISTRIBUTIONS)}"
+            )
 
 
 @dataclass(frozen=True)
@@ -70,6 +87,9 @@ class HeadOptions:
     skull: SkullShape | None = None  # None: the default layout fitted to the surface's extents
     skull_meshes: SkullMeshes | None = None  # user skull + mandible meshes, fitted (ignored with skull)
     neck_anchor_m: float = 0.01  # vertices this close to the neck cut are tied to the skull (the spine)
+    #: How far fTetWild may move the surface (None: its default, ~0.4 mm on a head, as the shipped head
+    #: was built); ~2 mm suits a detailed scan at a few hundred vertices (mjxbite.head.tetra).
+    envelope_m: float | None = None
     lip_zone_depth_m: float = 0.012  # contacts in front of this depth count as lip contacts
 
 
@@ -181,12 +201,13 @@ def build_head(
             f"skull fitted: scale {fit.scale:.3f}, {len(fit.shape.upper)} + {len(fit.shape.mandible)} "
             f"convex pieces, {1000 * fit.vault_tissue_m:.1f} mm of tissue over the vault"
         )
-    skull = options.skull or (fit.shape if fit else fit_skull(surface.mesh.extents))
+    skull = options.skull or (fit.shape if fit else fit_skull(head_dimensions(surface.mesh)))
     say(f"tetrahedralising to ~{options.vertices} vertices (fTetWild)")
-    tets = tetrahedralize(surface.mesh, options.vertices, progress=say)
+    tets = tetrahedralize(surface.mesh, options.vertices, envelope_m=options.envelope_m, progress=say)
     quality = tet_quality(tets)
 
     spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
+    set_vertex_masses(spec, FLEX_NAME, options.material.mass_kg, options.material.mass_distribution)
     add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
     model = spec.compile()
     skull_bodies = {model.body("skull").id, model.body("mandible").id}
@@ -195,6 +216,8 @@ def build_head(
     contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
     say(f"skinning: {len(contacts)} skull-flex contacts")
 
+    order = proximity_order(contacts, tets.vertices)
+    contacts, bodies = contacts[order], bodies[order]
     neck = neck_cut_vertices(tets, options.neck_anchor_m, neck_cut_normal(surface.mesh))
     vertex_ids = injective_nearest(contacts, tets.vertices)
     # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
@@ -232,6 +255,8 @@ def build_head(
         "lower_lip_vertices": lower,
         "extents_m": [float(x) for x in surface.mesh.extents],
     }
+    if options.envelope_m is not None:  # only then: a default build's head.json stays as it was
+        info["envelope_m"] = options.envelope_m
     if fit is not None:  # only then: a procedural head's head.json stays as it was
         info["skull_meshes"] = {
             "skull": options.skull_meshes.skull_path,

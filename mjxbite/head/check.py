@@ -29,10 +29,15 @@ class HeadCheck:
     finite: bool
     warnings: dict[str, int]
     rest_sag_m: float
+    rest_sag_at_m: tuple[float, float, float]  # where the vertex that sagged most started (mouth frame)
     lip_gap_rest_m: float
     lip_gap_closed_m: float
     lip_gap_open_m: float
     returned_m: float  # largest vertex distance from its post-settle position after the cycle
+    #: Elements inside out at the end of the cycle. Closing a mouth modelled open can crush an element
+    #: at the mouth corners through itself, and it can stay so after the jaw reopens (seen on ~1 in 15
+    #: ICT builds): the vertex is then centimetres from where it belongs, with no force to return it.
+    inverted_elements: int
     steps_per_s: float
 
     @property
@@ -40,6 +45,7 @@ class HeadCheck:
         return (
             self.finite
             and not self.warnings
+            and self.inverted_elements == 0
             and self.rest_sag_m < MAX_REST_SAG_M
             and self.lip_gap_open_m - self.lip_gap_closed_m > MIN_LIP_OPENING_M
         )
@@ -58,6 +64,16 @@ def lip_gap_m(data: mujoco.MjData, model: mujoco.MjModel, info: dict) -> float:
 def flex_vertex_adr(model: mujoco.MjModel) -> int:
     """First row of the head's vertices in ``data.flexvert_xpos``."""
     return int(model.flex_vertadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, FLEX_NAME)])
+
+
+def element_orientation(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """Sign of each head element's volume (+1 / -1) in the current pose."""
+    flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, FLEX_NAME)
+    start = model.flex_elemdataadr[flex]
+    elements = model.flex_elem[start : start + 4 * model.flex_elemnum[flex]].reshape(-1, 4)
+    x = data.flexvert_xpos[model.flex_vertadr[flex] :][elements]
+    volume = np.einsum("ij,ij->i", np.cross(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x[:, 3] - x[:, 0])
+    return np.sign(volume)
 
 
 def _warnings(data: mujoco.MjData) -> dict[str, int]:
@@ -87,6 +103,7 @@ def check_head(
     data.ctrl[jaw] = rest
     mujoco.mj_forward(model, data)
     start = data.flexvert_xpos[adr : adr + nvert].copy()
+    orientation = element_orientation(model, data)
     gap_rest = lip_gap_m(data, model, info)
 
     dt = model.opt.timestep
@@ -113,13 +130,16 @@ def check_head(
     elapsed = time.perf_counter() - t0
     final = data.flexvert_xpos[adr : adr + nvert]
     finite = bool(np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all())
+    sag = np.linalg.norm(settled - start, axis=1)
     return HeadCheck(
         finite=finite,
         warnings=_warnings(data),
-        rest_sag_m=float(np.max(np.linalg.norm(settled - start, axis=1))),
+        rest_sag_m=float(sag.max()),
+        rest_sag_at_m=tuple(float(x) for x in start[int(np.argmax(sag))]),
         lip_gap_rest_m=gap_rest,
         lip_gap_closed_m=gaps[1],
         lip_gap_open_m=gaps[2],
         returned_m=float(np.max(np.linalg.norm(final - settled, axis=1))),
+        inverted_elements=int(np.sum(element_orientation(model, data) != orientation)),
         steps_per_s=nstep / elapsed,
     )

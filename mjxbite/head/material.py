@@ -12,22 +12,21 @@ from dataclasses import asdict
 import mujoco
 
 from mjxbite.head.build import FLEX_NAME, BuiltHead, SoftMaterial
+from mjxbite.head.mass import set_vertex_masses
 from mjxbite.head.skinning import TendonMaterial
 
 __all__ = ["apply_material", "with_material"]
 
 
 def apply_material(spec: mujoco.MjSpec, material: SoftMaterial, tendon: TendonMaterial) -> None:
-    """Set the flex material, spread ``material.mass_kg`` evenly over the vertices, set every skin tendon."""
+    """Set the flex material, share ``material.mass_kg`` among the vertices, set every skin tendon."""
     flex = (
         spec.flex(FLEX_NAME) if hasattr(spec, "flex") else next(f for f in spec.flexes if f.name == FLEX_NAME)
     )
     flex.young = material.young_pa
     flex.poisson = material.poisson
     flex.damping = material.damping
-    vertex_bodies = [b for b in spec.bodies if b.name.startswith(f"{FLEX_NAME}_")]
-    for body in vertex_bodies:
-        body.mass = material.mass_kg / len(vertex_bodies)
+    set_vertex_masses(spec, FLEX_NAME, material.mass_kg, material.mass_distribution)
     for t in spec.tendons:
         if t.name.startswith("skin_"):
             t.stiffness = [tendon.stiffness_n_per_m, 0.0, 0.0]

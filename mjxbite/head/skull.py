@@ -4,7 +4,8 @@ The paper joins skull and mandible with a 6-DoF joint; here the opening rotation
 temporomandibular (TMJ) axis is the one actuated hinge and the other five DoFs are absent (the jaw
 neither translates nor yaws), which is what a static-head bite-transfer study needs. The procedural skull
 is made of capsules and boxes (every engine collides them) and is fitted to the head by scaling the
-default layout with the head's extents about the mouth landmark, so it also serves user meshes. User
+default layout about the mouth landmark with the head's dimensions where the skull sits (behind the
+lips, across the cheeks, chin to crown: :func:`head_dimensions`), so it also serves user meshes. User
 skull meshes (``mjxbite.head.skullmesh``) arrive here as ``mesh`` parts: convex pieces of the bone.
 """
 
@@ -15,11 +16,17 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+import trimesh
 
-__all__ = ["JawActuator", "SkullPart", "SkullShape", "add_skull", "fit_skull"]
+__all__ = ["JawActuator", "SkullPart", "SkullShape", "add_skull", "fit_skull", "head_dimensions"]
 
-#: Extents (x, y, z) of the procedural head the default layout was drawn for, in metres.
-_REFERENCE_EXTENTS_M = np.array([0.196, 0.148, 0.300])
+#: :func:`head_dimensions` of the procedural head the default layout was drawn for, in metres.
+_REFERENCE_DIMENSIONS_M = np.array([0.18799, 0.13346, 0.25325])
+#: Where head_dimensions measures (mouth frame, metres): the cheeks lie between these heights and in
+#: front of this depth (ahead of the ears); the chin is the lowest point in front of the throat.
+_CHEEK_Z_M = (-0.04, 0.03)
+_CHEEK_BEHIND_LIPS_M = 0.08
+_CHIN_BEHIND_LIPS_M = 0.03
 
 
 @dataclass(frozen=True)
@@ -85,10 +92,33 @@ class SkullShape:
     tmj_axis: tuple[float, float, float] = (0.0, 1.0, 0.0)
 
 
-def fit_skull(extents_m: np.ndarray, shape: SkullShape | None = None) -> SkullShape:
-    """Scale the skull layout about the mouth landmark to a head of the given (x, y, z) extents."""
+def head_dimensions(mesh: trimesh.Trimesh) -> np.ndarray:
+    """(depth, width, height) of a head surface in the mouth frame, measured where the skull must fit.
+
+    Depth runs from the lips back to the cranium (above the mouth), width across the cheeks in front of
+    the ears (the mandible's span), height from the chin to the crown. Unlike the bounding box, these
+    ignore a scan's neck and shoulders, ears and nose: the ICT FaceKit head's box is 248 mm wide, where
+    its cheeks are 135 mm apart. An empty measuring region (a very coarse mesh) falls back to the box.
+    """
+    v = np.asarray(mesh.vertices, float)
+    x, y, z = v.T
+    above = x[z > 0.0]
+    cheeks = y[(z > _CHEEK_Z_M[0]) & (z < _CHEEK_Z_M[1]) & (x > -_CHEEK_BEHIND_LIPS_M) & (x < 0.0)]
+    chin = z[x > -_CHIN_BEHIND_LIPS_M]
+    box = np.ptp(v, axis=0)
+    return np.array(
+        [
+            -above.min() if len(above) and above.min() < 0.0 else box[0],
+            np.ptp(cheeks) if len(cheeks) > 1 else box[1],
+            z.max() - chin.min() if len(chin) else box[2],
+        ]
+    )
+
+
+def fit_skull(dimensions_m: np.ndarray, shape: SkullShape | None = None) -> SkullShape:
+    """Scale the skull layout about the mouth landmark to a head of the given :func:`head_dimensions`."""
     shape = shape or SkullShape()
-    s = np.asarray(extents_m, float) / _REFERENCE_EXTENTS_M
+    s = np.asarray(dimensions_m, float) / _REFERENCE_DIMENSIONS_M
     radius_scale = float(np.cbrt(np.prod(s)))
 
     def scaled(part: SkullPart) -> SkullPart:

@@ -3,6 +3,11 @@
 fTetWild cannot be asked for a vertex count, so the surface is decimated (fast-simplification) to a
 trial size and tetrahedralised coarsely; the trial size is bisected until the tet mesh has the target
 number of vertices within a tolerance. The paper's head has 342 vertices.
+
+fTetWild keeps its surface within an envelope of the input. Its default (1e-3 of the bounding-box
+diagonal, ~0.4 mm on a head) is what the shipped head was built with; at 342 vertices, where edges are
+~25 mm long, it forces slivers along every crease of a detailed scan, and every trial takes tens of
+seconds. A ~2 mm envelope (``envelope_m``) meshed the ICT scan ~50x faster with better elements.
 """
 
 from __future__ import annotations
@@ -110,7 +115,7 @@ def tet_quality(mesh: TetMesh) -> TetQuality:
     )
 
 
-def _tetwild(surface: trimesh.Trimesh, n_surface: int) -> TetMesh:
+def _tetwild(surface: trimesh.Trimesh, n_surface: int, envelope_m: float | None) -> TetMesh:
     import fast_simplification
     import pytetwild
 
@@ -121,15 +126,18 @@ def _tetwild(surface: trimesh.Trimesh, n_surface: int) -> TetMesh:
         )
     else:
         verts, faces = surface.vertices, surface.faces
+    verts = np.asarray(verts, np.float64)
+    envelope = {} if envelope_m is None else {"epsilon": envelope_m / float(np.linalg.norm(np.ptp(verts, 0)))}
     # One thread: fewer run-to-run differences, though fTetWild is not deterministic even so (the same
     # input gave 349/359/365 vertices), which is why the default head is shipped built.
     tv, tt = pytetwild.tetrahedralize(
-        np.asarray(verts, np.float64),
+        verts,
         np.asarray(faces, np.int32),
         edge_length_fac=0.15,
         optimize=True,
         coarsen=True,
         num_threads=1,
+        **envelope,
     )
     tt = np.asarray(tt, np.int64)
     if len(tt) == 0:
@@ -149,9 +157,15 @@ def tetrahedralize(
     *,
     tolerance: float = 0.12,
     max_trials: int = 10,
+    envelope_m: float | None = None,
     progress: Callable[[str], None] | None = None,
 ) -> TetMesh:
-    """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality."""
+    """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality.
+
+    ``envelope_m``: how far the tet mesh's surface may stray from the input (None: fTetWild's default).
+    """
+    if envelope_m is not None and not envelope_m > 0:
+        raise TetError(f"envelope {envelope_m:g} m must be positive")
     if target_vertices < MIN_VERTICES:
         raise TetError(
             f"vertex target {target_vertices} is too small to mesh a head with a mouth cavity "
@@ -165,7 +179,7 @@ def tetrahedralize(
     best_count: TetMesh | None = None  # closest count regardless of quality, for the error message
     problem: str | None = None
     for trial in range(max_trials):
-        mesh = _tetwild(surface, n_surface)
+        mesh = _tetwild(surface, n_surface, envelope_m)
         trouble = quality_problem(tet_quality(mesh))
         if progress:
             note = f" (rejected: {trouble})" if trouble else ""
