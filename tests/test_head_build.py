@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import mujoco
@@ -23,7 +24,7 @@ from mjxbite.head import (
     load_surface,
     procedural_head,
 )
-from mjxbite.head.build import neck_cut_normal, neck_cut_vertices
+from mjxbite.head.build import SoftMaterial, neck_cut_normal, neck_cut_vertices
 from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetMesh
 
 SHARED = Path(__file__).parents[1].parent / "shared"
@@ -90,34 +91,47 @@ def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(shipped_check):
     assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
     assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
     assert c.returned_m < 0.002  # back within 2 mm of the settled pose after the cycle
+    assert c.inverted_elements == 0
     assert c.ok
 
 
 # --- the ICT scan ----------------------------------------------------------------------------------------
 
 
-# Not run by default: fTetWild's time on this scan at a 150-vertex target varied from 21 s to over 600 s
-# (runs on a shared 2-core machine), far past the head tests' 3-minute budget. Run with -m benchmark.
-@pytest.mark.benchmark
+#: How the ICT scan is built (docs/head-model.md): fTetWild may move its surface by 2 mm (its ~0.5 mm default
+#: took 20-210 s per build here and left slivers), and the mass is shared by element volume (an even
+#: share sagged the ear by 4-16 mm, the volume share 1.3-3.4 mm, in builds on the same settings).
+ICT_OPTIONS = HeadOptions(envelope_m=0.002, material=replace(SoftMaterial(), mass_distribution="volume"))
+
+
 @pytest.mark.shared
 @pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
 def test_ict_head_builds_and_is_stable():
     # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
     surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
     assert surface.mesh.is_watertight
-    head = build_head(surface, HeadOptions(vertices=150))
-    info = head.info
-    assert abs(info["nvertex"] - 150) <= 0.5 * 150
-    assert info["quality"]["n_inverted"] == 0 and info["quality"]["n_degenerate"] == 0
-    c = check_head(head)
-    assert c.finite and c.warnings == {}
-    # Known gaps (fTetWild gives a different 150-vertex mesh each run): the ICT head sags more than the
-    # procedural one (measured 6.6 and 10.1 mm at ~150 vertices, 26 mm at ~300), so it gets 1.5x the
-    # default bound; and its lip opening, measured by 3 vertices per lip, ranged from under 5 mm to
-    # 11.6 mm, so only "the lips part" is asserted here. See docs/head-model.md.
-    assert c.rest_sag_m < 1.5 * MAX_REST_SAG_M
-    assert c.lip_gap_open_m - c.lip_gap_closed_m > 0.0
+    # fTetWild's mesh differs per build, and 8 of ~120 ICT builds failed the jaw cycle: on 6 closing the
+    # jaw from 25 deg crushed mouth-corner elements inside out for good (inverted_elements), on 2 the
+    # mandible's contacts took an upper-lip vertex and the lips could not part (docs/head-model.md).
+    # Every build must be sound at rest; up to two rebuilds are allowed for the jaw cycle.
+    for _attempt in range(3):
+        head = build_head(surface, ICT_OPTIONS)
+        info = head.info
+        assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
+        q = info["quality"]
+        assert q["n_inverted"] == 0 and q["n_degenerate"] == 0 and q["min_dihedral_deg"] >= MIN_DIHEDRAL_DEG
+        assert info["ntendon_mandible"] > 20  # the jaw holds the lower face (measured 50-66)
+        c = check_head(head)
+        assert c.finite and c.warnings == {}
+        assert c.rest_sag_m < MAX_REST_SAG_M  # 1.3-3.4 mm measured
+        if c.ok and c.returned_m < 0.002:
+            break
+    # The same checks and bounds as the shipped head.
+    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
+    assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
+    assert c.inverted_elements == 0
     assert c.returned_m < 0.002
+    assert c.ok
 
 
 # --- the CLI ---------------------------------------------------------------------------------------------
@@ -171,6 +185,7 @@ def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, ship
     [
         (["build", "--mesh", "/no/such/head.stl", "--out", "x"], "no such mesh file"),
         (["build", "--vertices", "10", "--out", "x"], "too small"),
+        (["build", "--envelope-mm", "0", "--out", "x"], "--envelope-mm 0 must be positive"),
         (["check", "/no/such/folder"], "not a head folder"),
     ],
 )
