@@ -13,7 +13,7 @@ import pytest
 import trimesh
 from scipy.spatial import ConvexHull, cKDTree
 
-from mjxbite.head import MAX_REST_SAG_M, check_head, load_head, procedural_head
+from mjxbite.head import MAX_REST_SAG_M, MIN_LIP_OPENING_M, check_head, load_head, procedural_head
 from mjxbite.head.build import SKULL_BITS
 from mjxbite.head.convex import convex_decomposition, points_in_hulls
 from mjxbite.head.skull import SkullShape, fit_skull, head_dimensions
@@ -278,10 +278,10 @@ def test_myosim_pieces_leave_the_spoon_path_free(fitted):
 
 @pytest.fixture(scope="module")
 def myosim_head(myosim, tmp_path_factory):
-    """A coarse procedural head on the MyoSim skull, built through the CLI flags."""
+    """The procedural head at the paper's 342 vertices on the MyoSim skull, built through the CLI flags."""
     out = tmp_path_factory.mktemp("myosim") / "head"
     built = subprocess.run(
-        [sys.executable, "-m", "mjxbite.head", "build", "--vertices", "150", "--out", str(out)]
+        [sys.executable, "-m", "mjxbite.head", "build", "--vertices", "342", "--out", str(out)]
         + ["--skull", myosim.skull_path, "--jaw", myosim.jaw_path]
         + ["--skull-units", "m", "--skull-up", "y", "--skull-forward", "x"],
         capture_output=True,
@@ -306,7 +306,7 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_head):
     anchors = np.array(
         [model.site_bodyid[model.wrap_objid[model.tendon_adr[k]]] for k in range(model.ntendon)]
     )
-    # Measured at ~150 vertices: 132-146 tendons, 26-37 of them on the mandible.
+    # Measured: 132-146 tendons at ~150 vertices, 26-37 of them on the mandible; more at 342.
     assert np.sum(anchors == mandible) == info["ntendon_mandible"] >= 10
     assert np.sum(anchors == skull) >= 50
     assert np.max(np.abs(data.ten_length)) < 1e-5  # zero length at rest
@@ -333,11 +333,11 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_head):
 def test_myosim_head_is_stable_and_the_lips_part(myosim_head):
     c = check_head(myosim_head)
     assert c.finite and c.warnings == {}
-    assert c.rest_sag_m < MAX_REST_SAG_M  # measured 1.1-1.3 mm at ~150 vertices
-    # At ~150 vertices the mouth is a handful of vertices inside the cavity and the MyoSim teeth sit
-    # right at it: the lips parted 4.3-5.5 mm in three builds, at check_head's 5 mm bound (met from ~250
-    # vertices: 10-15 mm). Here: they part, by more than 2 mm.
-    assert c.lip_gap_open_m - c.lip_gap_closed_m > 0.002
+    assert c.rest_sag_m < MAX_REST_SAG_M  # measured 1.7-2.9 mm at 329-355 vertices
+    # The shipped head's bound. At ~150 vertices the mouth is a handful of vertices inside the cavity
+    # and the MyoSim teeth sit right at it: the lips parted only 2.7-5.5 mm in seven builds; at 329-355
+    # vertices 9.1-16.9 mm in three (10-13 s to build, as at 150).
+    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
     assert c.returned_m < 0.002
 
 
