@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from dataclasses import replace
@@ -158,6 +159,27 @@ def test_cli_build_and_check_a_coarse_head(tmp_path):
     assert checked.returncode in (0, 1), checked.stderr
     assert "rest sag (mm)" in checked.stdout and "lip opening (mm)" in checked.stdout
     assert checked.stdout.strip().splitlines()[-1] == ("OK" if checked.returncode == 0 else "FAIL")
+
+
+@pytest.mark.shared
+@pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
+def test_cli_builds_the_ict_scan_as_documented(tmp_path):
+    out = tmp_path / "ict"
+    mouth = ",".join(str(x) for x in ICT_MOUTH)
+    built = _cli(
+        *("build", "--mesh", str(ICT_MESH), "--units", "m", "--up", "y", "--forward", "z"),
+        *("--mouth", mouth, "--rest-jaw-deg", "25", "--envelope-mm", "2"),
+        *("--mass-distribution", "volume", "--out", str(out)),
+    )
+    assert built.returncode == 0, built.stderr
+    info = load_head(out).info
+    assert info["envelope_m"] == 0.002 and info["material"]["mass_distribution"] == "volume"
+    checked = _cli("check", str(out))
+    # Exit 1 (FAIL) is a valid answer on the few builds whose jaw cycle fails (see the ICT test above).
+    assert checked.returncode in (0, 1), checked.stderr
+    sag_mm = re.search(r"rest sag \(mm\)\s+([0-9.]+)", checked.stdout)
+    assert sag_mm and float(sag_mm.group(1)) < 1000 * MAX_REST_SAG_M, checked.stdout
+    assert "elements inverted after cycle" in checked.stdout
 
 
 def test_cli_check_of_the_shipped_head_passes():
