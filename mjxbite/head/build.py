@@ -84,7 +84,7 @@ class HeadOptions:
     vertices: int = 342
     material: SoftMaterial = SoftMaterial()
     tendon: TendonMaterial = TendonMaterial()
-    skull: SkullShape | None = None  # None: the default layout fitted to the surface's extents
+    skull: SkullShape | None = None  # None: the default layout fitted to the face (skull.head_dimensions)
     skull_meshes: SkullMeshes | None = None  # user skull + mandible meshes, fitted (ignored with skull)
     neck_anchor_m: float = 0.01  # vertices this close to the neck cut are tied to the skull (the spine)
     #: How far fTetWild may move the surface (None: its default, ~0.4 mm on a head, as the shipped head

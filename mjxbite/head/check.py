@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from mjxbite.head.build import FLEX_NAME, BuiltHead
+from mjxbite.head.tetra import signed_volumes
 
 __all__ = ["HeadCheck", "check_head", "lip_gap_m"]
 
@@ -35,7 +36,7 @@ class HeadCheck:
     lip_gap_open_m: float
     returned_m: float  # largest vertex distance from its post-settle position after the cycle
     #: Elements inside out at the end of the cycle. Closing a mouth modelled open can crush an element
-    #: at the mouth corners through itself, and it can stay so after the jaw reopens (seen on ~1 in 15
+    #: at the mouth corners through itself, and it can stay so after the jaw reopens (seen on 6 of ~120
     #: ICT builds): the vertex is then centimetres from where it belongs, with no force to return it.
     inverted_elements: int
     steps_per_s: float
@@ -71,9 +72,7 @@ def element_orientation(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarra
     flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, FLEX_NAME)
     start = model.flex_elemdataadr[flex]
     elements = model.flex_elem[start : start + 4 * model.flex_elemnum[flex]].reshape(-1, 4)
-    x = data.flexvert_xpos[model.flex_vertadr[flex] :][elements]
-    volume = np.einsum("ij,ij->i", np.cross(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]), x[:, 3] - x[:, 0])
-    return np.sign(volume)
+    return np.sign(signed_volumes(data.flexvert_xpos[model.flex_vertadr[flex] :], elements))
 
 
 def _warnings(data: mujoco.MjData) -> dict[str, int]:

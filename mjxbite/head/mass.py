@@ -15,6 +15,8 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
+from mjxbite.head.tetra import signed_volumes
+
 __all__ = [
     "MASS_DISTRIBUTIONS",
     "MIN_VOLUME_MASS_SHARE",
@@ -33,8 +35,7 @@ def _even(vertices: np.ndarray, tets: np.ndarray) -> np.ndarray:
 
 
 def _by_volume(vertices: np.ndarray, tets: np.ndarray) -> np.ndarray:
-    a, b, c, d = (vertices[tets[:, i]] for i in range(4))
-    volume = np.abs(np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a)) / 6.0
+    volume = np.abs(signed_volumes(vertices, tets))
     lumped = np.bincount(tets.ravel(), weights=np.repeat(volume / 4.0, 4), minlength=len(vertices))
     share = np.maximum(lumped / lumped.mean(), MIN_VOLUME_MASS_SHARE)
     return share / share.sum()
@@ -60,7 +61,7 @@ def vertex_mass_weights(vertices: np.ndarray, tets: np.ndarray, distribution: st
 
 def set_vertex_masses(spec: mujoco.MjSpec, flex_name: str, mass_kg: float, distribution: str) -> None:
     """Give the vertex bodies of flex ``flex_name`` a total of ``mass_kg`` shared by ``distribution``."""
-    flex = next(f for f in spec.flexes if f.name == flex_name)
+    flex = spec.flex(flex_name)
     bodies = [spec.body(name) for name in flex.vertbody]
     vertices = np.array([body.pos for body in bodies])
     weights = vertex_mass_weights(vertices, np.asarray(flex.elem), distribution)

@@ -20,9 +20,7 @@ __all__ = ["apply_material", "with_material"]
 
 def apply_material(spec: mujoco.MjSpec, material: SoftMaterial, tendon: TendonMaterial) -> None:
     """Set the flex material, share ``material.mass_kg`` among the vertices, set every skin tendon."""
-    flex = (
-        spec.flex(FLEX_NAME) if hasattr(spec, "flex") else next(f for f in spec.flexes if f.name == FLEX_NAME)
-    )
+    flex = spec.flex(FLEX_NAME)
     flex.young = material.young_pa
     flex.poisson = material.poisson
     flex.damping = material.damping

@@ -2,8 +2,9 @@
 
 Skull and flex are first compiled with contacts on; every skull-flex contact point c_i is mapped to its
 nearest flex vertex not yet used, M(c_i) = argmin_{v in V \\ V_closest} ||c_i - v|| (an injective map,
-contacts taken in a deterministic order: nearest to a vertex first, :func:`proximity_order`); a site pair is put at each chosen vertex (one on the skull or
-mandible body that made the contact, one on the vertex body) and joined by a spatial tendon; then
+contacts taken in a deterministic order: nearest to a vertex first, :func:`proximity_order`); a site
+pair is put at each chosen vertex (one on the skull or mandible body that made the contact, one on the
+vertex body) and joined by a spatial tendon; then
 skull-flex contact is disabled so that all skin-skull force goes through the tendons.
 """
 

@@ -25,6 +25,7 @@ __all__ = [
     "TetQuality",
     "check_quality",
     "quality_problem",
+    "signed_volumes",
     "tet_quality",
     "tetrahedralize",
 ]
@@ -81,7 +82,8 @@ class TetQuality:
     total_volume_m3: float
 
 
-def _signed_volumes(v: np.ndarray, t: np.ndarray) -> np.ndarray:
+def signed_volumes(v: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Signed volume of each tetrahedron ``t`` (m, 4) over vertices ``v`` (n, 3); a TetMesh's are positive."""
     a, b, c, d = (v[t[:, i]] for i in range(4))
     return np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a) / 6.0
 
@@ -89,7 +91,7 @@ def _signed_volumes(v: np.ndarray, t: np.ndarray) -> np.ndarray:
 def tet_quality(mesh: TetMesh) -> TetQuality:
     """Volumes and dihedral angles of every element."""
     v, t = mesh.vertices, mesh.tets
-    vol = _signed_volumes(v, t)
+    vol = signed_volumes(v, t)
     mean = float(np.mean(np.abs(vol)))
     # Dihedral angles from the four outward face normals: the angle at an edge is pi - angle(n_i, n_j).
     faces = t[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]]
@@ -146,7 +148,7 @@ def _tetwild(surface: trimesh.Trimesh, n_surface: int, envelope_m: float | None)
     tt = tt.reshape(-1, 4)
     tv = np.asarray(tv, np.float64)[used]
     # fTetWild's tets come out negatively oriented for MuJoCo: swap two indices where needed.
-    flip = _signed_volumes(tv, tt) < 0
+    flip = signed_volumes(tv, tt) < 0
     tt[flip] = tt[flip][:, [0, 2, 1, 3]]
     return TetMesh(tv, tt)
 
