@@ -244,9 +244,9 @@ def test_myosim_fit_places_the_skull_inside_the_head(fitted):
     np.testing.assert_allclose(fit.shape.tmj_axis, [0.0, 1.0, 0.0], atol=0.02)
     # Bone outside the skin is only ever teeth in the oral cavity (the procedural cavity box).
     cavity = surface.cavity
-    from mjxbite.head.skullmesh import _Depth
+    from mjxbite.head.skullmesh import tissue_depth
 
-    depth = _Depth(surface.mesh)
+    depth = tissue_depth(surface.mesh)
     for part in (*fit.shape.upper, *fit.shape.mandible):
         if part.type != "mesh":
             continue

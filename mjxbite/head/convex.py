@@ -21,7 +21,14 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 
-__all__ = ["ConvexPiece", "convex_decomposition", "hull_concavity", "points_in_hulls"]
+__all__ = [
+    "ConvexPiece",
+    "SampledSurface",
+    "convex_decomposition",
+    "hull_concavity",
+    "points_in_hulls",
+    "sample_surface",
+]
 
 #: Pieces whose hull holds less than this volume (m^3) are flat slivers: MuJoCo cannot give them inertia.
 _MIN_HULL_VOLUME_M3 = 1e-9
@@ -36,22 +43,39 @@ class ConvexPiece:
     volume_m3: float
 
 
-class _Surface:
-    """The mesh's surface sampled about ``spacing_m`` apart, with the outward normal at each sample."""
+def sample_surface(
+    mesh: trimesh.Trimesh, spacing_m: float, *, at_least: int, at_most: int, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray]:
+    """Points about ``spacing_m`` apart on ``mesh`` (their count kept in [at_least, at_most]), and their faces."""
+    count = int(min(at_most, max(at_least, mesh.area / spacing_m**2)))
+    return trimesh.sample.sample_surface(mesh, count, seed=seed)
 
-    def __init__(self, vertices: np.ndarray, faces: np.ndarray, spacing_m: float) -> None:
-        mesh = trimesh.Trimesh(vertices, faces, process=False)
-        normals = _outward_face_normals(mesh)
-        count = int(min(400_000, max(1000, mesh.area / spacing_m**2)))
-        self.points, face = trimesh.sample.sample_surface(mesh, count, seed=0)
-        self.normals = normals[face]
+
+class SampledSurface:
+    """A surface sampled about ``spacing_m`` apart, with the outward normal at each sample."""
+
+    def __init__(
+        self,
+        mesh: trimesh.Trimesh,
+        face_normals: np.ndarray,
+        spacing_m: float,
+        *,
+        at_least: int,
+        at_most: int,
+    ) -> None:
+        self.points, face = sample_surface(mesh, spacing_m, at_least=at_least, at_most=at_most)
+        self.normals = np.asarray(face_normals)[face]
         self.tree = cKDTree(self.points)
 
-    def outside_gap(self, points: np.ndarray) -> np.ndarray:
-        """Distance of each point to the surface where it lies in front of it (outside), else 0."""
+    def depth(self, points: np.ndarray) -> np.ndarray:
+        """Distance of each point to the nearest sample: negative in front of it (outside), else positive.
+
+        A point in the sample's tangent plane counts as on or behind the surface: a hull face lying on a
+        flat face of the mesh is not outside it.
+        """
         dist, idx = self.tree.query(points)
         front = np.einsum("ij,ij->i", points - self.points[idx], self.normals[idx]) > 0
-        return np.where(front, dist, 0.0)
+        return np.where(front, -dist, dist)
 
 
 def _outward_face_normals(mesh: trimesh.Trimesh) -> np.ndarray:
@@ -73,7 +97,7 @@ def _outward_face_normals(mesh: trimesh.Trimesh) -> np.ndarray:
     return normals
 
 
-def hull_concavity(points: np.ndarray, surface: _Surface, spacing_m: float) -> tuple[float, float]:
+def hull_concavity(points: np.ndarray, surface: SampledSurface, spacing_m: float) -> tuple[float, float]:
     """(how far the hull of ``points`` reaches outside the surface, hull volume).
 
     The hull's own surface is sampled about ``spacing_m`` apart and each sample's distance to the mesh
@@ -85,9 +109,8 @@ def hull_concavity(points: np.ndarray, surface: _Surface, spacing_m: float) -> t
     except (QhullError, ValueError):
         return 0.0, 0.0
     tri = trimesh.Trimesh(points, hull.simplices, process=False)  # unused points do not matter here
-    count = int(min(100_000, max(200, tri.area / spacing_m**2)))
-    samples, _ = trimesh.sample.sample_surface(tri, count, seed=1)
-    return float(surface.outside_gap(samples).max()), float(hull.volume)
+    samples, _ = sample_surface(tri, spacing_m, at_least=200, at_most=100_000, seed=1)
+    return float(np.maximum(-surface.depth(samples), 0.0).max()), float(hull.volume)
 
 
 def _bisect(points: np.ndarray) -> np.ndarray:
@@ -142,7 +165,8 @@ def convex_decomposition(
         raise ValueError("convex decomposition needs a mesh with triangles")
     if not np.isfinite(vertices).all():
         raise ValueError("convex decomposition: the mesh has NaN or infinite vertices")
-    surface = _Surface(vertices, faces, spacing_m)
+    mesh = trimesh.Trimesh(vertices, faces, process=False)
+    surface = SampledSurface(mesh, _outward_face_normals(mesh), spacing_m, at_least=1000, at_most=400_000)
 
     heap: list[tuple[float, int, np.ndarray, float]] = []
     done: list[tuple[int, np.ndarray, float, float]] = []

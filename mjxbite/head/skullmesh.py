@@ -19,9 +19,8 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
-from scipy.spatial import cKDTree
 
-from mjxbite.head.convex import convex_decomposition
+from mjxbite.head.convex import SampledSurface, convex_decomposition
 from mjxbite.head.skull import SkullPart, SkullShape
 from mjxbite.head.surface import (
     HeadSurface,
@@ -40,6 +39,7 @@ __all__ = [
     "fit_skull_meshes",
     "load_skull_meshes",
     "skull_landmarks",
+    "tissue_depth",
 ]
 
 #: Plausible adult upper-skull and mandible sizes (largest extent, m); outside them the units are wrong.
@@ -217,19 +217,10 @@ def _rotation(axis: np.ndarray, angle_rad: float) -> np.ndarray:
     return np.eye(3) + math.sin(angle_rad) * k + (1 - math.cos(angle_rad)) * (k @ k)
 
 
-class _Depth:
-    """How deep points lie inside a watertight surface (negative outside), from dense surface samples."""
-
-    def __init__(self, mesh: trimesh.Trimesh, spacing_m: float = 0.0015) -> None:
-        count = int(min(300_000, max(2000, mesh.area / spacing_m**2)))
-        self.points, face = trimesh.sample.sample_surface(mesh, count, seed=0)
-        self.normals = mesh.face_normals[face]  # outward: load_surface and procedural_head orient them
-        self.tree = cKDTree(self.points)
-
-    def __call__(self, p: np.ndarray) -> np.ndarray:
-        dist, idx = self.tree.query(p)
-        behind = np.einsum("ij,ij->i", p - self.points[idx], self.normals[idx]) < 0
-        return np.where(behind, dist, -dist)
+def tissue_depth(mesh: trimesh.Trimesh, spacing_m: float = 0.0015) -> Callable[[np.ndarray], np.ndarray]:
+    """How deep points lie inside a watertight head surface (negative outside), from dense samples."""
+    # face_normals point outward: load_surface and procedural_head orient them.
+    return SampledSurface(mesh, mesh.face_normals, spacing_m, at_least=2000, at_most=300_000).depth
 
 
 def fit_skull_meshes(surface: HeadSurface, meshes: SkullMeshes) -> SkullFit:
@@ -259,7 +250,7 @@ def fit_skull_meshes(surface: HeadSurface, meshes: SkullMeshes) -> SkullFit:
     def jaw_at_rest(q: np.ndarray) -> np.ndarray:
         return (q - tmj_q) @ jaw_rot.T + tmj_q
 
-    depth = _Depth(surface.mesh)
+    depth = tissue_depth(surface.mesh)
     upper_z = marks.upper_incisor[2]
     # The cranial vault: the skull above 60% of its height from the incisal edge, i.e. above the orbits
     # (eye sockets and the nose are cavities or cartilage in a head mesh, not tissue over bone).
