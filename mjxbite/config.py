@@ -322,7 +322,6 @@ class SceneConfig:
     tolerance: float = _f(1e-8, lo=0.0, hi=1.0, hi_open=True)
     integrator: str = _f("auto", choices=INTEGRATORS)
     gravity: bool = _f(True)
-    contact_slots: int = _f(32, lo=1, hi=4096)  # per-step contact readout slots of the contact sensor
 
     def __post_init__(self) -> None:
         _validate_fields(self, "scene")
@@ -702,6 +701,7 @@ def _split_override_key(key: str, sections_only: bool = False) -> tuple[str, str
             raise ConfigError(f"unknown key '{key}'", key=key)
         raise ConfigError(f"unknown key '{key}'{_suggest(parts[0], top)}", key=key)
     keys = _toml_keys(parts[0])
+    _check_removed(key)
     if parts[1] not in keys:
         raise ConfigError(f"unknown key '{key}'{_suggest(parts[1], keys)}", key=key)
     return parts[0], parts[1]
@@ -719,12 +719,24 @@ def _set_override(raw: dict[str, Any], key: str, value: Any) -> None:
 # dict <-> config
 
 
+#: Keys that older mjxbite versions read, with what to do instead.
+_REMOVED_KEYS = {
+    "scene.contact_slots": "every spoon-head contact is read now (there are no readout slots): delete the key",
+}
+
+
+def _check_removed(key: str) -> None:
+    if key in _REMOVED_KEYS:
+        raise ConfigError(f"'{key}' was removed: {_REMOVED_KEYS[key]}", key=key)
+
+
 def _section_from_table(section: str, table: Any) -> Any:
     if not isinstance(table, Mapping):
         raise _wrong_type(section, "table", table)
     keys = _toml_keys(section)
     kwargs = {}
     for k, v in table.items():
+        _check_removed(f"{section}.{k}")
         if k not in keys:
             raise ConfigError(f"unknown key '{section}.{k}'{_suggest(k, keys)}", key=f"{section}.{k}")
         kwargs[keys[k]] = v

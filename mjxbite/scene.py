@@ -26,7 +26,7 @@ import mujoco
 import numpy as np
 
 from mjxbite.head.build import HEAD_BITS, SKULL_BITS, BuiltHead
-from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout
+from mjxbite.readout import ReadoutSpec, SensorLayout, Tissue, build_surface_map
 from mjxbite.trajectory import TrajectoryBatch
 
 if TYPE_CHECKING:
@@ -36,7 +36,7 @@ __all__ = [
     "TIERS",
     "Controls",
     "controls_for",
-    "readout_layout",
+    "readout_spec",
     "scene_from_config",
     "Scene",
     "SceneError",
@@ -48,11 +48,12 @@ __all__ = [
 SPOON_BODY = "spoon"
 SPOON_TARGET = "spoon_target"
 SPOON_SITE = "spoon_tip"
-CONTACT_SENSOR = "spoon_contacts"
 NET_SENSOR = "spoon_netforce"
 JAW_SENSOR = "jaw_angle"
 TIP_POS_SENSOR = "spoon_tip_pos"
 KINETIC_SENSOR = "kinetic_energy"
+#: Contacts this far behind the mouth frame's origin or less are lip contacts (heads may set their own).
+LIP_ZONE_DEPTH_M = 0.012
 #: Arm base in the mouth/world frame: in front of and below the mouth, facing it, within easy reach.
 ARM_BASE_POS = (0.42, 0.0, -0.30)
 
@@ -84,7 +85,6 @@ class SceneOptions:
     iterations: int = 50
     tolerance: float = 1e-8
     gravity: bool = True
-    contact_slots: int = 32
     robot: str = "xarm6"
     spoon: SpoonShape = field(default_factory=SpoonShape)
 
@@ -103,7 +103,7 @@ class Scene:
     arm_qpos_adr: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     init_qpos: np.ndarray | None = None
     xml: str = ""  # the scene as MJCF, for provenance
-    layout: ReadoutLayout | None = None
+    readout: ReadoutSpec | None = None
 
     @property
     def has_flex(self) -> bool:
@@ -111,7 +111,7 @@ class Scene:
 
     @property
     def lip_zone_depth_m(self) -> float:
-        return float(self.head_info.get("lip_zone_depth_m", 0.012))
+        return float(self.head_info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M))
 
     def initial_state(self) -> np.ndarray:
         """Full physics state at t = 0 (the arm, if any, already at its start configuration)."""
@@ -173,15 +173,9 @@ def _spoon_inertial(body: mujoco.MjsBody, mass_kg: float, length_m: float) -> No
 
 
 def _add_sensors(spec: mujoco.MjSpec, options: SceneOptions, has_jaw: bool) -> None:
-    # Sensors are the engine-neutral readout: C MuJoCo, rollout and MuJoCo Warp all fill sensordata.
-    spec.add_sensor(
-        name=CONTACT_SENSOR,
-        type=mujoco.mjtSensor.mjSENS_CONTACT,
-        objtype=mujoco.mjtObj.mjOBJ_BODY,
-        objname=SPOON_BODY,
-        intprm=[_contact_dataspec("found", "force", "dist", "pos"), 2, options.contact_slots],  # maxforce
-        dim=options.contact_slots * 8,
-    )
+    # Sensors carry what is not a contact (and the net force, a sum over all of them): C MuJoCo and
+    # MuJoCo Warp fill sensordata alike. Contacts themselves are read whole by each engine
+    # (mjxbite.readout): a contact sensor has a fixed number of slots.
     spec.add_sensor(
         name=NET_SENSOR,
         type=mujoco.mjtSensor.mjSENS_CONTACT,
@@ -269,21 +263,56 @@ def _mocap_spoon(spec: mujoco.MjSpec, options: SceneOptions) -> None:
     weld.data = [0.0] * 10 + [1.0] + [0.0] * (mujoco.mjNEQDATA - 11)
 
 
-def readout_layout(model: mujoco.MjModel) -> ReadoutLayout:
-    """Sensor addresses of the readout that :mod:`mjxbite.metrics` reduces."""
-
+def _sensor_layout(model: mujoco.MjModel) -> SensorLayout:
     def adr(name: str) -> int:
         return int(model.sensor_adr[model.sensor(name).id])
 
-    slots = int(model.sensor_dim[model.sensor(CONTACT_SENSOR).id]) // SLOT_WIDTH
-    return ReadoutLayout(
-        contact_adr=adr(CONTACT_SENSOR),
-        contact_slots=slots,
+    return SensorLayout(
         net_adr=adr(NET_SENSOR),
         jaw_adr=adr(JAW_SENSOR),
         tip_pos_adr=adr(TIP_POS_SENSOR),
         kinetic_adr=adr(KINETIC_SENSOR),
         nsensordata=int(model.nsensordata),
+    )
+
+
+def _geom_tissue(model: mujoco.MjModel, spoon_geoms: np.ndarray) -> np.ndarray:
+    """Each geom's Tissue as the spoon's partner: skull bits are bone, head bits soft tissue."""
+    tissue = np.full(model.ngeom, int(Tissue.NONE), dtype=np.int8)
+    collides = model.geom_contype | model.geom_conaffinity
+    tissue[(collides & HEAD_BITS) != 0] = int(Tissue.SOFT)
+    tissue[(collides & SKULL_BITS) != 0] = int(Tissue.BONE)
+    tissue[spoon_geoms] = int(Tissue.NONE)
+    return tissue
+
+
+def readout_spec(
+    model: mujoco.MjModel, lip_zone_depth_m: float, qpos: np.ndarray | None = None
+) -> ReadoutSpec:
+    """What :mod:`mjxbite.readout` needs of ``model``: sensor addresses, contact classes, the surface.
+
+    The surface's rest areas are taken at ``qpos`` (the scene's start configuration; qpos0 if None).
+    """
+    if model.nflex > 1:
+        raise SceneError(f"a scene has at most one flex (the soft head), this one has {model.nflex}")
+    spoon_geoms = np.flatnonzero(model.geom_bodyid == model.body(SPOON_BODY).id).astype(np.int32)
+    surface = None
+    if model.nflex == 1:
+        data = mujoco.MjData(model)
+        if qpos is not None:
+            data.qpos[:] = qpos
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_flex(model, data)
+        dim = int(model.flex_dim[0])
+        elements = model.flex_elem[: model.flex_elemnum[0] * (dim + 1)].reshape(-1, dim + 1)
+        shells = model.flex_shell[: model.flex_shellnum[0] * dim].reshape(-1, dim)
+        surface = build_surface_map(shells, elements, data.flexvert_xpos[: model.flex_vertnum[0]].copy())
+    return ReadoutSpec(
+        sensors=_sensor_layout(model),
+        geom_tissue=_geom_tissue(model, spoon_geoms),
+        spoon_geoms=spoon_geoms,
+        lip_zone_depth_m=lip_zone_depth_m,
+        surface=surface,
     )
 
 
@@ -306,7 +335,7 @@ def _finish(tier: str, spec: mujoco.MjSpec, head_info: dict, options: SceneOptio
         jaw_actuator=model.actuator("jaw").id,
         mocap_id=mocap if mocap >= 0 else None,
         xml=spec.to_xml(),
-        layout=readout_layout(model),
+        readout=readout_spec(model, float(head_info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M))),
         **kw,
     )
 
@@ -363,7 +392,7 @@ def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
         arm_qpos_adr=qadr,
         init_qpos=init,
         xml=spec.to_xml(),
-        layout=readout_layout(model),
+        readout=readout_spec(model, float(head.info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M)), init),
     )
 
 

@@ -42,33 +42,60 @@ class Status(enum.IntEnum):
 
 #: Per-step trace fields every engine produces: name -> (trailing shape, dtype).
 TRACE_FIELDS: dict[str, tuple[tuple[int, ...], np.dtype]] = {
-    "force_mean_n": ((), np.dtype(np.float32)),  # f_t: mean normal force over spoon-head contacts
-    "force_sum_n": ((), np.dtype(np.float32)),  # summed normal force: the whole load on the head
+    "force_mean_n": ((), np.dtype(np.float32)),  # f_t: mean normal force over every spoon-head contact
+    "force_sum_n": ((), np.dtype(np.float32)),  # summed normal force, soft tissue and bone
     "contact_count": ((), np.dtype(np.int16)),
+    "soft_force_n": ((), np.dtype(np.float32)),  # summed normal force on soft tissue
+    "soft_contact_count": ((), np.dtype(np.int16)),
+    "bone_force_n": ((), np.dtype(np.float32)),  # summed normal force on skull and mandible
+    "bone_contact_count": ((), np.dtype(np.int16)),
     "max_contact_force_n": ((), np.dtype(np.float32)),
     "net_force_n": ((3,), np.dtype(np.float32)),  # world-frame net force of the spoon on the head
-    "lip_force_n": ((), np.dtype(np.float32)),  # summed normal force of contacts in the lip zone
+    "lip_force_n": ((), np.dtype(np.float32)),  # summed normal force of soft contacts in the lip zone
+    "peak_vertex_load_n": ((), np.dtype(np.float32)),  # largest per-vertex load of the step
+    "peak_pressure_kpa": ((), np.dtype(np.float32)),  # largest per-vertex load over its area
+    "loaded_area_mm2": ((), np.dtype(np.float32)),
     "jaw_angle_rad": ((), np.dtype(np.float32)),  # mandible opening (0 = closed)
     "spoon_error_mm": ((), np.dtype(np.float32)),  # tracking error of the spoon tip vs the plan
     "phase": ((), np.dtype(np.int8)),
 }
 
-#: Per-trajectory metrics, computed by mjxbite.metrics identically for every engine.
+#: Per-trajectory metrics, computed by mjxbite.metrics identically for every engine (docs/metrics.md).
 METRIC_NAMES: tuple[str, ...] = (
+    # The paper's: f_t is a mean per contact point, so these depend on the engine's collider and the mesh.
     "peak_force_n",  # max_t f_t
     "total_force_n",  # sum_t f_t (the paper's "total"; depends on dt)
     "impulse_n_s",  # sum_t f_t * dt (independent of dt)
-    "peak_summed_force_n",  # max_t of the summed normal force (independent of how many contact points)
-    "summed_impulse_n_s",  # sum_t summed normal force * dt
-    "max_contact_force_n",  # largest single-contact normal force
     "entry_peak_force_n",
     "entry_total_force_n",
     "closing_peak_force_n",
     "closing_total_force_n",
     "exit_peak_force_n",
     "exit_total_force_n",
-    "lip_force_share",  # share of summed normal force carried by the lip zone (0..1)
+    # Summed forces: the whole load, however many points a collider makes of it.
+    "peak_summed_force_n",  # max_t of the summed normal force, soft tissue and bone
+    "summed_impulse_n_s",  # sum_t summed normal force * dt
+    "soft_peak_force_n",  # max_t of the summed normal force on soft tissue
+    "soft_robust_peak_force_n",  # max_t of its moving mean over ROBUST_WINDOW_S
+    "soft_impulse_n_s",
+    "entry_soft_impulse_n_s",
+    "closing_soft_impulse_n_s",
+    "exit_soft_impulse_n_s",
+    "bone_peak_force_n",  # the spoon on the skull or mandible: an event, not part of any average
+    "bone_impulse_n_s",
+    "bone_contact_s",  # time with at least one bone contact
+    # Where on the face: per-vertex loads (the map itself is stored per trajectory).
+    "peak_vertex_load_n",
+    "peak_pressure_kpa",
+    "max_loaded_area_mm2",
+    # Other.
+    "max_contact_force_n",  # largest single-contact normal force
+    "max_contact_count",  # most spoon-head contacts in one step
+    "lip_force_share",  # share of the summed normal force carried by the lip zone (0..1)
     "contact_onset_step",  # first step with a spoon-head contact (-1 if none)
     "bite_detected",  # 1 if the jaw closed within tolerance with lip contact at the bite check
     "max_spoon_error_mm",
 )
+
+#: Per-trajectory maps over the soft head's surface vertices (``store`` keeps them with the surface).
+MAP_NAMES: tuple[str, ...] = ("vertex_impulse_n_s",)

@@ -50,7 +50,7 @@ from mjxbite.config import (
     parse_override,
     with_overrides,
 )
-from mjxbite.schema import PARAMETER_NAMES
+from mjxbite.schema import PARAMETER_NAMES, Status
 
 __all__ = [
     "AUTO",
@@ -136,13 +136,20 @@ class BatchOutcome:
     status: np.ndarray
     failed_step: np.ndarray
     messages: list[str]
+    maps: dict[str, np.ndarray] = field(default_factory=dict)  # schema.MAP_NAMES -> (b, nsurf)
     device: str = ""
     run_s: float = 0.0
     compile_s: float = 0.0
 
     def write_to(self, store: Any) -> None:
         store.write_batch(
-            self.indices, self.traces, self.metrics, self.status, self.failed_step, self.messages
+            self.indices,
+            self.traces,
+            self.metrics,
+            self.status,
+            self.failed_step,
+            self.messages,
+            maps=self.maps or None,
         )
 
 
@@ -169,7 +176,15 @@ def simulate_points(
         plan.dt,
         plan.bite_check_step,
         math.radians(timing.bite_jaw_tolerance_deg),
+        has_surface=result.vertex_impulse_n_s is not None,
     )
+    # A bite that did not finish has no numbers: NaN and its status, never the zeros of blanked traces.
+    unfinished = np.asarray(result.status) != int(Status.OK)
+    for values in metrics.values():
+        values[unfinished] = np.nan
+    maps = {}
+    if result.vertex_impulse_n_s is not None:
+        maps["vertex_impulse_n_s"] = np.asarray(result.vertex_impulse_n_s, dtype=np.float32)
     return BatchOutcome(
         indices=np.arange(len(points), dtype=np.int64) if indices is None else np.asarray(indices, np.int64),
         traces=result.traces,
@@ -177,6 +192,7 @@ def simulate_points(
         status=np.asarray(result.status, dtype=np.int64),
         failed_step=np.asarray(result.failed_step, dtype=np.int64),
         messages=[str(m) for m in result.messages],
+        maps=maps,
         device=result.device,
         run_s=result.run_s,
         compile_s=result.compile_s,
@@ -287,6 +303,8 @@ class SweepSummary:
     counts_by_status: dict[str, int] = field(default_factory=dict)
     best_by_total: dict[str, Any] | None = None
     best_by_peak: dict[str, Any] | None = None
+    #: Headline metric -> its tied-best set (``mjxbite.ranking``): the best bites within the spread.
+    ties: dict[str, Any] = field(default_factory=dict)
 
     @property
     def steps_per_s(self) -> float:
@@ -485,6 +503,7 @@ def run_sweep(
                     dt=cfg.scene.timestep_s,
                     config_text=config_text,
                     provenance=prov,
+                    surface=None if scene.readout.surface is None else scene.readout.surface.arrays(),
                     force=force,
                     durable=durable,
                 )
@@ -591,6 +610,13 @@ def _finish(
             )
     echo(f"best by total: {_best_text(summary.best_by_total)}")
     echo(f"best by peak:  {_best_text(summary.best_by_peak)}")
+    from mjxbite.ranking import best_sets, describe
+
+    summary.ties, tie_notes = best_sets(frame, engine)
+    for tie in summary.ties.values():
+        echo(f"best by {describe(tie)}")
+    for note in tie_notes:
+        echo(f"note: {note}")
     unstable = {k: v for k, v in counts.items() if k not in ("ok", "pending")}
     echo(
         "unstable: "

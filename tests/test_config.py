@@ -271,6 +271,16 @@ def test_unknown_key_with_suggestion():
     assert "unknown key 'grid.entry_angle_deg.stp'" in str(e)
 
 
+def test_a_removed_key_says_what_to_do():
+    e = error("[scene]\ncontact_slots = 64\n")
+    assert str(e) == (
+        "sweeps/x.toml: 'scene.contact_slots' was removed: every spoon-head contact is read now "
+        "(there are no readout slots): delete the key"
+    )
+    with pytest.raises(ConfigError, match="'scene.contact_slots' was removed"):
+        with_overrides(default_config(), {"scene.contact_slots": 64})
+
+
 def test_wrong_type():
     e = error('[scene]\niterations = "fifty"\n')
     assert str(e) == "sweeps/x.toml: wrong type for 'scene.iterations': expected int, got str (\"fifty\")"

@@ -19,7 +19,8 @@ from mjxbite.engines.base import (
     readout_faults,
 )
 from mjxbite.engines.cpu import CpuEngine
-from mjxbite.metrics import SLOT_WIDTH, ReadoutLayout, reduce_readout, trajectory_metrics
+from mjxbite.metrics import trajectory_metrics
+from mjxbite.readout import NREDUCED, REDUCED
 from mjxbite.scene import SceneOptions, build_scene
 from mjxbite.schema import Status
 from mjxbite.trajectory import SHORT_TIMING, BiteParameters, plan_batch
@@ -119,43 +120,35 @@ def test_blow_up_is_labelled_and_the_rest_of_the_batch_carries_on(head):
         assert np.isfinite(values[0]).all()
 
 
-# --- the detectors of mjxbite.engines.base, on hand-made readouts -------------------------------------
-
-K = 2
-LAYOUT = ReadoutLayout(
-    contact_adr=0, contact_slots=K, net_adr=16, jaw_adr=19, tip_pos_adr=20, kinetic_adr=23, nsensordata=24
-)
+# --- the detectors of mjxbite.engines.base, on hand-made per-step records -----------------------------
 
 
-def _contact(sd: np.ndarray, b: int, t: int, slot: int, dist: float) -> None:
-    """Put a contact with distance ``dist`` in ``slot`` (the found count, repeated in every slot, covers it)."""
-    found = max(int(sd[b, t, LAYOUT.contact_adr]), slot + 1)
-    sd[b, t, LAYOUT.contact_adr : LAYOUT.contact_adr + K * SLOT_WIDTH : SLOT_WIDTH] = found
-    sd[b, t, LAYOUT.contact_adr + slot * SLOT_WIDTH + 4] = dist
+def _records(batch: int, nstep: int) -> np.ndarray:
+    records = np.zeros((batch, nstep, NREDUCED))
+    records[..., REDUCED["finite"]] = 1.0
+    return records
 
 
-def _faults(sd: np.ndarray) -> tuple[np.ndarray, list[str]]:
-    return readout_faults(reduce_readout(sd, LAYOUT, lip_zone_depth_m=0.012))
+_faults = readout_faults
 
 
 def test_readout_faults_clean_readout():
-    first, why = _faults(np.zeros((3, 10, LAYOUT.nsensordata)))
+    first, why = _faults(_records(3, 10))
     assert first.tolist() == [-1, -1, -1] and why == ["", "", ""]
 
 
 def test_readout_faults_each_detector_and_the_earliest_wins():
-    sd = np.zeros((6, 10, LAYOUT.nsensordata))
-    sd[0, 4, LAYOUT.jaw_adr] = np.nan
-    sd[1, 6, LAYOUT.tip_pos_adr + 2] = np.inf
-    sd[2, 3, LAYOUT.kinetic_adr] = MAX_KINETIC_ENERGY_J * 1.01
-    sd[2, 2, LAYOUT.kinetic_adr] = MAX_KINETIC_ENERGY_J  # at the bound is not past it
-    _contact(sd, 3, 7, 1, -MAX_PENETRATION_M * 1.01)
-    _contact(sd, 3, 5, 0, -MAX_PENETRATION_M * 0.99)  # deep contact, within the bound
-    # Row 4: penetration at step 2, NaN later at step 5: the earliest fault is reported.
-    _contact(sd, 4, 2, 0, -0.05)
-    sd[4, 5, LAYOUT.net_adr] = np.nan
-    # Row 5: a deep distance left in a slot past the found count is no contact, hence no fault.
-    sd[5, 3, LAYOUT.contact_adr + 2 * SLOT_WIDTH + 4] = -0.05
+    sd = _records(6, 10)
+    sd[0, 4, REDUCED["jaw_angle_rad"]] = np.nan
+    sd[1, 6, REDUCED["tip_z_m"]] = np.inf
+    sd[2, 3, REDUCED["kinetic_energy_j"]] = MAX_KINETIC_ENERGY_J * 1.01
+    sd[2, 2, REDUCED["kinetic_energy_j"]] = MAX_KINETIC_ENERGY_J  # at the bound is not past it
+    sd[3, 7, REDUCED["min_contact_dist_m"]] = -MAX_PENETRATION_M * 1.01
+    sd[3, 5, REDUCED["min_contact_dist_m"]] = -MAX_PENETRATION_M * 0.99  # deep contact, within the bound
+    # Row 4: penetration at step 2, a non-finite input later at step 5: the earliest fault is reported.
+    sd[4, 2, REDUCED["min_contact_dist_m"]] = -0.05
+    sd[4, 5, REDUCED["finite"]] = 0.0
+    # Row 5: nothing wrong.
     first, why = _faults(sd)
     assert first.tolist() == [4, 6, 3, 7, 2, -1]
     assert why[0] == why[1] == "non-finite state (NaN/Inf)"

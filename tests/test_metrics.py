@@ -1,66 +1,88 @@
-"""mjxbite.metrics on hand-made sensordata: every number here is worked out by hand from the inputs."""
+"""mjxbite.metrics on hand-made contacts: every number here is worked out by hand from the inputs.
+
+Contacts go through the host readout (:func:`mjxbite.readout.reduce_step`) as an engine's would, so the
+records the metrics read are the ones engines make.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from mjxbite.metrics import (
-    REDUCED,
-    SLOT_WIDTH,
-    ReadoutLayout,
-    reduce_readout,
-    step_traces,
-    trajectory_metrics,
-)
+from mjxbite.metrics import ROBUST_WINDOW_S, step_traces, trajectory_metrics
+from mjxbite.readout import NREDUCED, ReadoutSpec, SensorLayout, StepContacts, Tissue, reduce_step
 from mjxbite.schema import METRIC_NAMES, TRACE_FIELDS, Phase
 
-K = 4  # contact slots of the synthetic readout
 LIP_DEPTH = 0.012
 DT = 2e-3
-#: A layout like the scene's (contacts first, then net force, jaw, tip position, kinetic energy), with
-#: the blocks in a different order than the scene so that a wrong address cannot pass by coincidence.
-LAYOUT = ReadoutLayout(
-    contact_adr=5,
-    contact_slots=K,
-    net_adr=0,
-    jaw_adr=3,
-    tip_pos_adr=5 + K * SLOT_WIDTH,
-    kinetic_adr=4,
-    nsensordata=5 + K * SLOT_WIDTH + 3,
+#: Sensor blocks in a different order than the scene's, so that a wrong address cannot pass by chance.
+LAYOUT = SensorLayout(net_adr=0, jaw_adr=3, tip_pos_adr=5, kinetic_adr=4, nsensordata=8)
+#: Geom 0 is the spoon, geom 1 bone; soft tissue is flex 0.
+SPEC = ReadoutSpec(
+    sensors=LAYOUT,
+    geom_tissue=np.array([Tissue.NONE, Tissue.BONE], dtype=np.int8),
+    spoon_geoms=np.array([0], dtype=np.int32),
+    lip_zone_depth_m=LIP_DEPTH,
+    surface=None,
 )
 
 
-def readout(nstep: int, batch: int = 1) -> np.ndarray:
-    return np.zeros((batch, nstep, LAYOUT.nsensordata))
+class Readout:
+    """Sensordata (batch, nstep, nsensordata) plus the contacts of each step."""
+
+    def __init__(self, nstep: int, batch: int) -> None:
+        self.sd = np.zeros((batch, nstep, LAYOUT.nsensordata))
+        self.contacts: dict[tuple[int, int], list[tuple[float, float, bool]]] = {}
+
+    def __getitem__(self, key):
+        return self.sd[key]
+
+    def __setitem__(self, key, value) -> None:
+        self.sd[key] = value
 
 
-def put_contacts(
-    sd: np.ndarray, b: int, t: int, contacts: list[tuple[float, float]], found: int = -1
-) -> None:
-    """Fill the slots of step t with (normal force, contact x) pairs; ``found`` defaults to len(contacts)."""
-    found = len(contacts) if found < 0 else found
-    for k, (normal, x) in enumerate(contacts[:K]):
-        a = LAYOUT.contact_adr + k * SLOT_WIDTH
-        sd[b, t, a] = found
-        sd[b, t, a + 1 : a + 4] = (normal, 0.3 * normal, -0.1 * normal)  # contact frame, normal first
-        sd[b, t, a + 4] = -0.001  # dist
-        sd[b, t, a + 5 : a + 8] = (x, 0.002, -0.001)
+def readout(nstep: int, batch: int = 1) -> Readout:
+    return Readout(nstep, batch)
 
 
-def traces_of(sd: np.ndarray, phase: np.ndarray | None = None, planned: np.ndarray | None = None) -> dict:
-    b, t = sd.shape[:2]
+def put_contacts(r: Readout, b: int, t: int, contacts: list[tuple[float, float]], bone: bool = False) -> None:
+    """Contacts of step t as (normal force, contact x) pairs, on soft tissue (or on bone)."""
+    r.contacts.setdefault((b, t), []).extend((normal, x, bone) for normal, x in contacts)
+
+
+def _step(contacts: list[tuple[float, float, bool]]) -> StepContacts:
+    n = len(contacts)
+    bone = np.array([c[2] for c in contacts], dtype=bool)
+    return StepContacts(
+        normal_n=np.array([c[0] for c in contacts], dtype=float),
+        dist_m=np.full(n, -0.001),
+        pos_m=np.array([(c[1], 0.002, -0.001) for c in contacts], dtype=float).reshape(n, 3),
+        geom=np.stack([np.zeros(n, int), np.where(bone, 1, -1)], axis=1),
+        flex=np.stack([np.full(n, -1), np.where(bone, -1, 0)], axis=1),
+        elem=np.full((n, 2), -1),
+        vert=np.full((n, 2), -1),
+    )
+
+
+def records_of(r: Readout) -> np.ndarray:
+    batch, nstep = r.sd.shape[:2]
+    out = np.zeros((batch, nstep, NREDUCED))
+    for b in range(batch):
+        for t in range(nstep):
+            out[b, t] = reduce_step(_step(r.contacts.get((b, t), [])), r.sd[b, t], SPEC, None)[0]
+    return out
+
+
+def traces_of(r: Readout, phase: np.ndarray | None = None, planned: np.ndarray | None = None) -> dict:
+    b, t = r.sd.shape[:2]
     phase = np.full((b, t), int(Phase.ENTRY), np.int8) if phase is None else phase
     planned = np.zeros((b, t, 3)) if planned is None else planned
-    return step_traces(reduce_readout(sd, LAYOUT, LIP_DEPTH), planned, phase)
+    return step_traces(records_of(r), planned, phase)
 
 
-def test_mean_normal_over_used_slots_and_zero_without_contact():
+def test_mean_normal_over_every_contact_and_zero_without_contact():
     sd = readout(3)
     put_contacts(sd, 0, 1, [(6.0, 0.0), (2.0, -0.05)])
-    # Stale values in a slot past ``found`` (as a buffer reused between steps would leave) are ignored.
-    a = LAYOUT.contact_adr + 2 * SLOT_WIDTH
-    sd[0, 1, a + 1] = 100.0
     put_contacts(sd, 0, 2, [(3.0, 0.0)])
     tr = traces_of(sd)
     np.testing.assert_array_equal(tr["force_mean_n"][0], [0.0, 4.0, 3.0])
@@ -68,17 +90,37 @@ def test_mean_normal_over_used_slots_and_zero_without_contact():
     np.testing.assert_array_equal(tr["max_contact_force_n"][0], [0.0, 6.0, 3.0])
 
 
-def test_more_contacts_than_slots_mean_over_k_count_all():
-    sd = readout(1)
-    # 7 contacts found, the sensor keeps the K = 4 strongest (maxforce reduction).
-    put_contacts(sd, 0, 0, [(8.0, 0.0), (6.0, 0.0), (4.0, 0.0), (2.0, 0.0)], found=7)
+def test_many_contacts_all_count_and_bone_is_apart():
+    sd = readout(2)
+    # 61 soft contacts of 0.5 N (more than any fixed slot count) and two bone contacts of 4 N.
+    put_contacts(sd, 0, 1, [(0.5, -0.02)] * 61)
+    put_contacts(sd, 0, 1, [(4.0, -0.05)] * 2, bone=True)
     tr = traces_of(sd)
-    assert tr["force_mean_n"][0, 0] == pytest.approx(5.0)
-    assert tr["contact_count"][0, 0] == 7
-    assert tr["max_contact_force_n"][0, 0] == 8.0
-    m = trajectory_metrics(tr, DT, np.array([0]), 0.1)
-    # Summed force = f_t * min(count, K) = 20 N, all in the lip zone -> share 1.
-    assert m["lip_force_share"][0] == pytest.approx(1.0)
+    assert tr["contact_count"][0, 1] == 63
+    assert tr["soft_contact_count"][0, 1] == 61 and tr["bone_contact_count"][0, 1] == 2
+    assert tr["soft_force_n"][0, 1] == pytest.approx(30.5)
+    assert tr["bone_force_n"][0, 1] == pytest.approx(8.0)
+    assert tr["force_sum_n"][0, 1] == pytest.approx(38.5)
+    assert tr["force_mean_n"][0, 1] == pytest.approx(38.5 / 63)  # the paper's f_t: every contact
+    assert tr["lip_force_n"][0, 1] == 0.0
+    m = trajectory_metrics(tr, DT, np.array([1]), 0.1, has_surface=False)
+    assert m["soft_impulse_n_s"][0] == pytest.approx(30.5 * DT)
+    assert m["bone_peak_force_n"][0] == pytest.approx(8.0) and m["bone_contact_s"][0] == pytest.approx(DT)
+    assert m["max_contact_count"][0] == 63
+    assert np.isnan(m["peak_vertex_load_n"][0])  # no surface: no per-vertex numbers, not zeros
+
+
+def test_robust_peak_ignores_a_release_spike():
+    # A 10 N squeeze held for 0.2 s, then one 60 N step as the last vertex lets go.
+    n = 200
+    sd = readout(n)
+    for t in range(50, 150):
+        put_contacts(sd, 0, t, [(10.0, -0.02)])
+    put_contacts(sd, 0, 160, [(60.0, 0.0)])
+    m = trajectory_metrics(traces_of(sd), DT, np.array([0]), 0.1, has_surface=False)
+    assert m["soft_peak_force_n"][0] == pytest.approx(60.0)
+    assert m["soft_robust_peak_force_n"][0] == pytest.approx(10.0)
+    assert pytest.approx(25) == ROBUST_WINDOW_S / DT
 
 
 def test_lip_zone_by_contact_x():
@@ -206,56 +248,3 @@ def test_summed_force_does_not_depend_on_how_many_points_a_touch_makes():
     assert m_one["peak_force_n"][0] == pytest.approx(3 * m_three["peak_force_n"][0])
     assert m_one["peak_summed_force_n"][0] == pytest.approx(m_three["peak_summed_force_n"][0]) == 6.0
     assert m_one["summed_impulse_n_s"][0] == pytest.approx(6.0 * DT)
-
-
-def _parity_readout() -> np.ndarray:
-    """One step of six worlds covering every branch of the reduction."""
-    sd = readout(1, batch=6)
-    put_contacts(sd, 1, 0, [(6.0, 0.0), (2.0, -0.05)])  # one in the lip zone, one deep in the mouth
-    put_contacts(sd, 2, 0, [(1.0, -0.001)] * K, found=K + 3)  # more contacts than slots
-    put_contacts(sd, 3, 0, [(3.0, -0.02)])
-    sd[3, 0, LAYOUT.contact_adr + SLOT_WIDTH + 1] = 100.0  # stale slot past the found count
-    sd[3, 0, LAYOUT.contact_adr + SLOT_WIDTH + 4] = -0.5
-    put_contacts(sd, 4, 0, [(2.0, 0.0)])
-    sd[4, 0, LAYOUT.jaw_adr] = np.nan
-    rng = np.random.default_rng(7)
-    forces, xs = rng.uniform(0, 9, 3), rng.uniform(-0.03, 0, 3)
-    put_contacts(sd, 5, 0, [(float(f), float(x)) for f, x in zip(forces, xs, strict=True)])
-    for b in range(6):  # net force, jaw, tip and kinetic energy: distinct values per world
-        sd[b, 0, LAYOUT.net_adr : LAYOUT.net_adr + 3] = rng.normal(size=3)
-        sd[b, 0, LAYOUT.tip_pos_adr : LAYOUT.tip_pos_adr + 3] = rng.normal(scale=0.05, size=3)
-        sd[b, 0, LAYOUT.kinetic_adr] = rng.uniform(0, 2)
-        if b != 4:
-            sd[b, 0, LAYOUT.jaw_adr] = rng.uniform(0, 0.5)
-    return sd[:, 0]
-
-
-def test_warp_device_reduction_matches_reduce_readout():
-    """The MuJoCo Warp engine reduces on the device with its own kernel: it must equal the host reduction."""
-    wp = pytest.importorskip("warp")
-    from mjxbite.engines.warp_kernels import NREDUCED, readout_addresses
-    from mjxbite.engines.warp_kernels import reduce_readout as reduce_kernel
-
-    sd = _parity_readout().astype(np.float32)  # MuJoCo Warp's sensordata is float32
-    nworld, ring_len, step = len(sd), 4, 6  # step 6 lands in ring row 2
-    with wp.ScopedDevice("cpu"):
-        ring = wp.zeros((ring_len, nworld, NREDUCED), dtype=float)
-        inputs = [
-            wp.array([step], dtype=int),
-            ring_len,
-            readout_addresses(LAYOUT),
-            LIP_DEPTH,
-            wp.array(sd),
-            ring,
-        ]
-        wp.launch(reduce_kernel, dim=nworld, inputs=inputs)
-        got = ring.numpy()
-    want = reduce_readout(sd.astype(np.float64), LAYOUT, LIP_DEPTH)
-    assert np.count_nonzero(got[[0, 1, 3]]) == 0  # only the step's ring row is written
-    finite = [0, 1, 2, 3, 5]
-    np.testing.assert_allclose(got[2][finite], want[finite], rtol=1e-6, atol=1e-7)  # float32 sums
-    assert got[2][4, REDUCED["finite"]] == want[4, REDUCED["finite"]] == 0.0
-    # The branches were really taken: overfull slots, the stale slot ignored, the lip split.
-    assert want[2, REDUCED["contact_count"]] == K + 3
-    assert want[3, REDUCED["min_contact_dist_m"]] == pytest.approx(-0.001)
-    assert want[1, REDUCED["lip_force_n"]] == 6.0

@@ -9,9 +9,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from mjxbite.metrics import SLOT_WIDTH, reduce_readout, step_traces
+from mjxbite.engines.base import reduce_mjdata
+from mjxbite.metrics import step_traces
+from mjxbite.readout import NREDUCED, Tissue
 from mjxbite.scene import (
-    CONTACT_SENSOR,
     JAW_SENSOR,
     KINETIC_SENSOR,
     NET_SENSOR,
@@ -80,14 +81,10 @@ def test_tier_holds_still_without_warnings(tier_scene):
     np.testing.assert_allclose(start, plan.spoon_pos[0, 0], atol=1e-3)
 
 
-def test_readout_layout_matches_model_sensors(tier_scene):
-    model, layout = tier_scene.model, tier_scene.layout
-    sensor = {
-        n: model.sensor(n) for n in (CONTACT_SENSOR, NET_SENSOR, JAW_SENSOR, TIP_POS_SENSOR, KINETIC_SENSOR)
-    }
-    assert layout.contact_adr == sensor[CONTACT_SENSOR].adr[0]
-    assert layout.contact_slots == tier_scene.options.contact_slots
-    assert sensor[CONTACT_SENSOR].dim[0] == layout.contact_slots * SLOT_WIDTH
+def test_readout_spec_matches_model_sensors(tier_scene):
+    model, spec = tier_scene.model, tier_scene.readout
+    layout = spec.sensors
+    sensor = {n: model.sensor(n) for n in (NET_SENSOR, JAW_SENSOR, TIP_POS_SENSOR, KINETIC_SENSOR)}
     assert layout.net_adr == sensor[NET_SENSOR].adr[0] and sensor[NET_SENSOR].dim[0] == 3
     assert layout.jaw_adr == sensor[JAW_SENSOR].adr[0] and sensor[JAW_SENSOR].dim[0] == 1
     assert layout.tip_pos_adr == sensor[TIP_POS_SENSOR].adr[0] and sensor[TIP_POS_SENSOR].dim[0] == 3
@@ -101,6 +98,13 @@ def test_readout_layout_matches_model_sensors(tier_scene):
     assert data.sensordata[layout.jaw_adr] == pytest.approx(jaw_q)
     tip = data.sensordata[layout.tip_pos_adr : layout.tip_pos_adr + 3]
     np.testing.assert_allclose(tip, data.site(SPOON_SITE).xpos)
+    # Every head geom is soft tissue or bone; the spoon's are neither; a soft head has a surface.
+    head_geoms = [g for g in range(model.ngeom) if g not in spec.spoon_geoms and model.geom_contype[g]]
+    assert all(spec.geom_tissue[g] in (Tissue.SOFT, Tissue.BONE) for g in head_geoms)
+    assert (spec.surface is not None) == tier_scene.has_flex
+    if spec.surface is not None:
+        assert spec.surface.nsurf == len(np.unique(spec.surface.triangles))
+        assert (spec.surface.vertex_area_m2 > 0).all()
 
 
 def test_mocap_spoon_follows_plan_in_free_air(head):
@@ -115,14 +119,14 @@ def test_mocap_spoon_follows_plan_in_free_air(head):
     model = scene.model
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    sd = np.empty((1, n, model.nsensordata))
+    records = np.empty((1, n, NREDUCED))
     for t in range(n):
         data.ctrl[:] = controls.ctrl[0, t]
         data.mocap_pos[scene.mocap_id] = controls.mocap_pos[0, t]
         data.mocap_quat[scene.mocap_id] = controls.mocap_quat[0, t]
         mujoco.mj_step(model, data)
-        sd[0, t] = data.sensordata
-    traces = step_traces(reduce_readout(sd, scene.layout, scene.lip_zone_depth_m), plan.spoon_pos, plan.phase)
+        records[0, t] = reduce_mjdata(scene, data)[0]
+    traces = step_traces(records, plan.spoon_pos, plan.phase)
     assert traces["contact_count"].max() == 0
     speed = np.linalg.norm(np.diff(plan.spoon_pos[0], axis=0), axis=1).max() / dt
     tc = SPOON_WELD_SOLREF[0]

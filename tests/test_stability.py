@@ -12,9 +12,7 @@ import pytest
 from timings import TINY_TIMING
 
 from mjxbite.config import default_config, load_config, with_overrides
-from mjxbite.engines.base import MAX_KINETIC_ENERGY_J, MAX_PENETRATION_M, readout_faults
 from mjxbite.engines.cpu import CpuEngine
-from mjxbite.metrics import SLOT_WIDTH, reduce_readout
 from mjxbite.scene import scene_from_config
 from mjxbite.schema import Status
 from mjxbite.sweep import SweepInputError, validate_grid
@@ -52,40 +50,7 @@ def _plan(scene, n=300, points=(OPT, OPT)):
     return _short(plan, n)
 
 
-# ---- readout detectors (synthetic sensordata: one trajectory per detector, the clean one stays ok) ----
-
-
-def _faults(data, layout):
-    return readout_faults(reduce_readout(data, layout, lip_zone_depth_m=0.012))
-
-
-def _one_contact(data, layout, b, t, dist):
-    """Slot 0 holds a contact at distance ``dist`` (every slot repeats the found count)."""
-    data[b, t, layout.contact_adr : layout.contact_adr + layout.contact_slots * SLOT_WIDTH : SLOT_WIDTH] = 1
-    data[b, t, layout.contact_adr + 4] = dist
-
-
-def test_readout_faults_each_detector(scene2ms):
-    layout = scene2ms.layout
-    data = np.zeros((4, 20, layout.nsensordata))
-    data[1, 3, layout.jaw_adr] = np.nan
-    data[2, 5, layout.kinetic_adr] = 2 * MAX_KINETIC_ENERGY_J
-    _one_contact(data, layout, 3, 7, -2 * MAX_PENETRATION_M)
-    data[3, 9, layout.contact_adr + 4 + 2 * SLOT_WIDTH] = np.inf  # a later, second fault: the first one wins
-    first, why = _faults(data, layout)
-    assert first.tolist() == [-1, 3, 5, 7]
-    assert why[0] == ""
-    assert "NaN" in why[1]
-    assert "kinetic energy" in why[2]
-    assert "penetration" in why[3]
-
-
-def test_penetration_within_bound_is_not_a_fault(scene2ms):
-    layout = scene2ms.layout
-    data = np.zeros((1, 5, layout.nsensordata))
-    _one_contact(data, layout, 0, 2, -0.5 * MAX_PENETRATION_M)
-    first, _ = _faults(data, layout)
-    assert first.tolist() == [-1]
+# The readout detectors themselves are tested on hand-made records in test_engines_cpu.py.
 
 
 # ---- C MuJoCo engine: models and trajectories made to blow up ----

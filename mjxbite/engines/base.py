@@ -2,9 +2,9 @@
 
 Every engine (cpu, mjx, warp) takes the same compiled :class:`~mjxbite.scene.Scene` and
 :class:`~mjxbite.trajectory.TrajectoryBatch` and returns an :class:`EngineResult` whose traces are made by
-:func:`mjxbite.metrics.step_traces` from the per-step records of :func:`mjxbite.metrics.reduce_readout`
-(computed on the host, or on the device by MuJoCo Warp), so users read the same metric names whichever
-engine ran. Engines know nothing of HDF5.
+:func:`mjxbite.metrics.step_traces` from the per-step records of :mod:`mjxbite.readout` (computed over
+every spoon-head contact, on the host or on the device), plus each trajectory's per-vertex impulse map,
+so users read the same metric names whichever engine ran. Engines know nothing of HDF5.
 
 Instability is labelled, never recorded as data: NaN/Inf in the readout, kinetic energy past
 ``MAX_KINETIC_ENERGY_J``, spoon-head penetration past ``MAX_PENETRATION_M``, MuJoCo warnings (C MuJoCo
@@ -20,9 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mjxbite.metrics import REDUCED, reduce_readout, step_traces
+from mjxbite.metrics import step_traces
+from mjxbite.readout import REDUCED, StepContacts, reduce_step
 from mjxbite.scene import Scene
-from mjxbite.schema import TRACE_FIELDS, Status
+from mjxbite.schema import TRACE_FIELDS, Phase, Status
 from mjxbite.trajectory import TrajectoryBatch
 
 __all__ = [
@@ -33,6 +34,7 @@ __all__ = [
     "EngineResult",
     "TraceBuffer",
     "apply_inputs",
+    "mjdata_contacts",
     "probe_model_warnings",
     "readout_faults",
 ]
@@ -51,12 +53,15 @@ class EngineError(RuntimeError):
 
 @dataclass
 class EngineResult:
-    """Traces (``schema.TRACE_FIELDS``, each (B, T, ...)) and one status per trajectory."""
+    """Traces (``schema.TRACE_FIELDS``, each (B, T, ...)), one status per trajectory and the per-vertex
+    impulse maps (B, nsurf) in N s (None for a scene without a soft head; NaN rows where a trajectory
+    did not finish)."""
 
     traces: dict[str, np.ndarray]
     status: np.ndarray
     failed_step: np.ndarray
     messages: list[str]
+    vertex_impulse_n_s: np.ndarray | None = None
     compile_s: float = 0.0
     run_s: float = 0.0
     device: str = "cpu"
@@ -83,6 +88,42 @@ def readout_faults(reduced: np.ndarray) -> tuple[np.ndarray, list[str]]:
             if first[b] < 0 or step[b] < first[b]:
                 first[b], why[b] = step[b], reason
     return first, why
+
+
+def mjdata_contacts(model, data) -> StepContacts:
+    """Every contact of a C MuJoCo ``data`` with its normal force (as ``mj_contactForce`` gives it)."""
+    import mujoco
+
+    con = data.contact
+    # Only contacts in the constraint problem (efc_address >= 0) carry force; every engine counts those.
+    keep = np.flatnonzero(con.efc_address[: data.ncon] >= 0)
+    adr = con.efc_address[keep]
+    dim = con.dim[keep]
+    normal = np.zeros(len(keep))
+    if model.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL:
+        # A pyramidal contact's normal force is the sum of its 2 (dim - 1) edge forces (one row if dim 1).
+        rows = np.where(dim > 1, 2 * (dim - 1), 1)
+        for k in range(int(rows.max(initial=0))):
+            use = k < rows
+            normal[use] += data.efc_force[adr[use] + k]
+    else:
+        normal[:] = data.efc_force[adr]
+    return StepContacts(
+        normal_n=normal,
+        dist_m=con.dist[keep],
+        pos_m=con.pos[keep],
+        geom=con.geom[keep],
+        flex=con.flex[keep],
+        elem=con.elem[keep],
+        vert=con.vert[keep],
+    )
+
+
+def reduce_mjdata(scene: Scene, data) -> tuple[np.ndarray, np.ndarray]:
+    """The step record and per-vertex load of a C MuJoCo ``data`` (:func:`mjxbite.readout.reduce_step`)."""
+    model = scene.model
+    positions = data.flexvert_xpos[: model.flex_vertnum[0]] if model.nflex else None
+    return reduce_step(mjdata_contacts(model, data), data.sensordata, scene.readout, positions)
 
 
 def apply_inputs(scene: Scene, data, controls, row: int, step: int) -> None:
@@ -115,19 +156,20 @@ def probe_model_warnings(scene: Scene, controls, steps: int = 2) -> str | None:
 
 
 class TraceBuffer:
-    """Full-length traces for a batch, filled chunk by chunk from sensordata."""
+    """Full-length traces and per-vertex impulse maps for a batch, filled chunk by chunk."""
 
     def __init__(self, scene: Scene, plan: TrajectoryBatch) -> None:
         batch, nstep = plan.spoon_pos.shape[:2]
         self.scene = scene
         self.plan = plan
-        self.layout = scene.layout
         self.traces = {
             name: np.zeros((batch, nstep, *shape), dtype) for name, (shape, dtype) in TRACE_FIELDS.items()
         }
         self.status = np.full(batch, int(Status.OK), dtype=np.int64)
         self.failed_step = np.full(batch, -1, dtype=np.int64)
         self.messages = [""] * batch
+        surface = scene.readout.surface
+        self.vertex_impulse = None if surface is None else np.zeros((batch, surface.nsurf))
 
     def add(self, rows: np.ndarray | slice, start: int, reduced: np.ndarray) -> None:
         """Store reduced records (b, t, ncolumns) of trajectories ``rows`` for steps ``start:start+t``."""
@@ -141,9 +183,20 @@ class TraceBuffer:
             step = start + int(first[k])
             self.fail(int(idx[k]), step, Status.DIVERGED, f"{why[k]} at step {step}")
 
-    def add_sensordata(self, rows: np.ndarray | slice, start: int, sensordata: np.ndarray) -> None:
-        """Reduce sensordata (b, t, nsensordata) on the host and store it (see :meth:`add`)."""
-        self.add(rows, start, reduce_readout(sensordata, self.layout, self.scene.lip_zone_depth_m))
+    def add_vertex_load(self, rows: np.ndarray | slice, start: int, load_n: np.ndarray) -> None:
+        """Accumulate per-vertex loads (b, t, nsurf) of steps ``start:start+t`` into the impulse maps.
+
+        Padding steps (phase DONE) carry nothing, so a map does not depend on the batch it ran in.
+        """
+        stop = start + load_n.shape[1]
+        live = self.plan.phase[rows, start:stop] != int(Phase.DONE)
+        self.vertex_impulse[rows] += np.einsum("bt,btv->bv", live, load_n) * self.plan.dt
+
+    def set_vertex_impulse(self, impulse_n_s: np.ndarray) -> None:
+        """Take impulse maps (B, nsurf) accumulated elsewhere (on the device), keeping failed rows NaN."""
+        failed = np.isnan(self.vertex_impulse).any(axis=1)
+        self.vertex_impulse[:] = impulse_n_s
+        self.vertex_impulse[failed] = np.nan
 
     def fail(self, row: int, step: int, status: Status, message: str) -> None:
         """Label a trajectory and blank its traces from the failing step on (never keep garbage)."""
@@ -155,9 +208,13 @@ class TraceBuffer:
         for name, values in self.traces.items():
             if name != "phase":
                 values[row, step:] = 0
+        if self.vertex_impulse is not None:
+            self.vertex_impulse[row] = np.nan  # a bite that did not finish has no map
 
     def result(self, **kw) -> EngineResult:
-        return EngineResult(self.traces, self.status, self.failed_step, self.messages, **kw)
+        return EngineResult(
+            self.traces, self.status, self.failed_step, self.messages, self.vertex_impulse, **kw
+        )
 
 
 class Engine(abc.ABC):

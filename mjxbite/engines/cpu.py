@@ -16,7 +16,8 @@ from concurrent.futures import ThreadPoolExecutor
 import mujoco
 import numpy as np
 
-from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer, apply_inputs
+from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer, apply_inputs, reduce_mjdata
+from mjxbite.readout import NREDUCED
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -67,20 +68,30 @@ class CpuEngine(Engine):
         data = mujoco.MjData(model)
         mujoco.mj_setState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
         nstep = controls.nstep
-        readout = np.empty((1, min(CHUNK_STEPS, nstep), model.nsensordata))
+        chunk = min(CHUNK_STEPS, nstep)
+        records = np.empty((1, chunk, NREDUCED))
+        loads = (
+            None if buffer.vertex_impulse is None else np.empty((1, chunk, buffer.vertex_impulse.shape[1]))
+        )
         for start in range(0, nstep, CHUNK_STEPS):
             stop = min(start + CHUNK_STEPS, nstep)
             failed = None
             for t in range(start, stop):
                 apply_inputs(scene, data, controls, row, t)
                 mujoco.mj_step(model, data)
-                readout[0, t - start] = data.sensordata
+                record, load = reduce_mjdata(scene, data)
+                records[0, t - start] = record
+                if loads is not None:
+                    loads[0, t - start] = load
                 if any(w.number for w in data.warning):
                     failed = t
                     break
             end = stop if failed is None else failed + 1
             with lock:
-                buffer.add_sensordata(np.array([row]), start, readout[:, : end - start])
+                rows = np.array([row])
+                if loads is not None:
+                    buffer.add_vertex_load(rows, start, loads[:, : end - start])
+                buffer.add(rows, start, records[:, : end - start])
                 if failed is not None:
                     names = [mujoco.mjtWarning(i).name for i, w in enumerate(data.warning) if w.number]
                     buffer.fail(

@@ -1,9 +1,9 @@
 """MJX-JAX: ``jax.vmap`` over the batch, ``lax.scan`` over steps, jit once per sweep; scenes without flex.
 
-MJX-JAX matches contact sensors by geom only (not by body), so this engine builds the same readout that
-the scene's sensors give C MuJoCo and MuJoCo Warp from MJX's contact arrays: the K strongest spoon
-contacts (found, force in the contact frame, dist, pos), the net force the spoon exerts on the head,
-the jaw angle, the spoon tip position and the kinetic energy, written at the scene's sensor addresses.
+The per-step record of :mod:`mjxbite.readout` is computed in JAX from MJX's contact arrays (every
+spoon-head contact, classed soft or bone by the scene's geom table), with the net force the spoon
+exerts on the head, the jaw angle, the spoon tip position and the kinetic energy. MJX-JAX runs no
+sensors here, so these come from the state directly. No flex: the per-vertex columns stay 0.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 
 from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer
-from mjxbite.metrics import SLOT_WIDTH
+from mjxbite.readout import NREDUCED, REDUCED, Tissue
 from mjxbite.scene import SPOON_BODY, SPOON_SITE, Scene, controls_for
 from mjxbite.trajectory import TrajectoryBatch
 
@@ -57,7 +57,6 @@ class MjxEngine(Engine):
 
         t0 = time.perf_counter()
         model = _sensorless_model(scene)
-        layout = scene.layout
         controls = controls_for(scene, plan)
         nworld, nstep = controls.batch_size, controls.nstep
         m = mjx.put_model(model)
@@ -68,43 +67,57 @@ class MjxEngine(Engine):
 
         spoon = model.body(SPOON_BODY).id
         spoon_geoms = jp.asarray(np.flatnonzero(model.geom_bodyid == spoon))
+        geom_tissue = jp.asarray(scene.readout.geom_tissue.astype(np.int32))
         site = model.site(SPOON_SITE).id
         jaw_adr = int(model.jnt_qposadr[model.joint("jaw").id])
-        slots = layout.contact_slots
+        lip_depth = scene.readout.lip_zone_depth_m
         mocap = scene.mocap_id
         ncon = int(d0._impl.contact.dist.shape[0])
 
+        def col(name: str) -> int:
+            return REDUCED[name]
+
         def readout(d) -> jax.Array:
             con = d._impl.contact
-            involved = jp.isin(con.geom[:, 0], spoon_geoms) | jp.isin(con.geom[:, 1], spoon_geoms)
-            active = involved & (con.dist < con.includemargin)
+            spoon0 = jp.isin(con.geom[:, 0], spoon_geoms)
+            spoon1 = jp.isin(con.geom[:, 1], spoon_geoms)
+            partner = geom_tissue[jp.where(spoon0, con.geom[:, 1], con.geom[:, 0])]
+            tissue = jp.where((spoon0 ^ spoon1) & (con.dist < con.includemargin), partner, int(Tissue.NONE))
+            head = tissue != int(Tissue.NONE)
+            soft = tissue == int(Tissue.SOFT)
+            bone = tissue == int(Tissue.BONE)
             # Every contact of these scenes has condim 3; MJX's efc addresses are static per condim.
             found3, idx3 = support.contact_force_dim(m, d, 3)
             force = jp.zeros((ncon, 3)).at[idx3].set(found3[:, :3])
+            normal = jp.where(head, force[:, 0], 0.0)
             force_world = jp.einsum("ci,cij->cj", force, con.frame)
             # The sensor's net force is what the spoon exerts: +f on geom[1] when the spoon is geom[0].
-            sign = jp.where(jp.isin(con.geom[:, 0], spoon_geoms), 1.0, -1.0)
-            net = jp.sum(jp.where(active[:, None], sign[:, None] * force_world, 0.0), axis=0)
-            magnitude = jp.where(active, jp.linalg.norm(force, axis=1), -1.0)
-            k = min(slots, ncon)
-            _, top = jax.lax.top_k(magnitude, k)
-            found = jp.sum(active).astype(float)
-            keep = active[top]
-            slot = (
-                jp.concatenate(
-                    [jp.full((k, 1), found), force[top], con.dist[top, None], con.pos[top]], axis=1
-                )
-                * keep[:, None]
-            )
-            block = jp.zeros((slots, SLOT_WIDTH)).at[:k].set(slot)
+            sign = jp.where(spoon0, 1.0, -1.0)
+            net = jp.sum(jp.where(head[:, None], sign[:, None] * force_world, 0.0), axis=0)
+            count = jp.sum(head)
+            total = jp.sum(normal)
             qvel = d.qvel
-            kinetic = 0.5 * jp.dot(qvel, support.mul_m(m, d, qvel))
-            out = jp.zeros(layout.nsensordata)
-            out = out.at[layout.contact_adr : layout.contact_adr + slots * SLOT_WIDTH].set(block.ravel())
-            out = out.at[layout.net_adr : layout.net_adr + 3].set(net)
-            out = out.at[layout.jaw_adr].set(d.qpos[jaw_adr])
-            out = out.at[layout.tip_pos_adr : layout.tip_pos_adr + 3].set(d.site_xpos[site])
-            return out.at[layout.kinetic_adr].set(kinetic)
+            out = jp.zeros(NREDUCED)
+            values = {
+                "force_mean_n": jp.where(count > 0, total / jp.maximum(count, 1), 0.0),
+                "force_sum_n": total,
+                "contact_count": count,
+                "soft_force_n": jp.sum(jp.where(soft, normal, 0.0)),
+                "soft_contact_count": jp.sum(soft),
+                "bone_force_n": jp.sum(jp.where(bone, normal, 0.0)),
+                "bone_contact_count": jp.sum(bone),
+                "max_contact_force_n": jp.max(normal, initial=0.0),
+                "lip_force_n": jp.sum(jp.where(soft & (con.pos[:, 0] > -lip_depth), normal, 0.0)),
+                "jaw_angle_rad": d.qpos[jaw_adr],
+                "kinetic_energy_j": 0.5 * jp.dot(qvel, support.mul_m(m, d, qvel)),
+                "min_contact_dist_m": jp.min(jp.where(head, con.dist, 0.0), initial=0.0),
+            }
+            for name, value in values.items():
+                out = out.at[col(name)].set(value)
+            out = out.at[col("net_force_x_n") : col("net_force_x_n") + 3].set(net)
+            out = out.at[col("tip_x_m") : col("tip_x_m") + 3].set(d.site_xpos[site])
+            finite = jp.all(jp.isfinite(out)) & jp.all(jp.isfinite(d.qpos)) & jp.all(jp.isfinite(qvel))
+            return out.at[col("finite")].set(finite.astype(float))
 
         def one_step(d, inputs):
             ctrl, mpos, mquat = inputs
@@ -146,9 +159,8 @@ class MjxEngine(Engine):
                 compiled = run_chunk.lower(*args).compile()
                 compile_s = time.perf_counter() - t0
                 t_run = time.perf_counter()
-            d, sensordata = compiled(*args)
-            sensordata = np.asarray(sensordata)[:, : stop - start]
-            buffer.add_sensordata(slice(None), start, sensordata.astype(np.float64))
+            d, records = compiled(*args)
+            buffer.add(slice(None), start, np.asarray(records)[:, : stop - start].astype(np.float64))
             if progress:
                 progress((stop - start) * nworld)
         device = jax.devices()[0]

@@ -2,10 +2,11 @@
 
 One ``put_model`` per scene; the per-step inputs of every world (ctrl, spoon mocap pose) live on the device
 as (T, nworld, ...) arrays and a step counter on the device indexes them, so one captured CUDA graph
-(inputs -> ``mjw.step`` -> record sensordata -> counter + 1) is replayed T times with no host round trip
-per step. Each step's sensordata is reduced on the device to the small per-step record of
-:func:`mjxbite.metrics.reduce_readout` (f_t, summed and lip force, contact count, the fault checks'
-inputs) and written into a device ring of two halves of ``chunk_steps`` steps: while the GPU fills one
+(inputs -> ``mjw.step`` -> readout -> counter + 1) is replayed T times with no host round trip per step.
+Each step, every contact of the device's contact pool is reduced on the device to the small per-step
+record of :mod:`mjxbite.readout` (f_t, soft-tissue and bone forces, lip force, per-vertex load peaks,
+the fault checks' inputs; ``warp_kernels``), and the per-vertex loads are added to each world's impulse
+map there. Records go into a device ring of two halves of ``chunk_steps`` steps: while the GPU fills one
 half, the other is copied asynchronously into pinned host memory, where :mod:`mjxbite.metrics` turns it
 into traces exactly as for every other engine, so the host's work stays off the GPU's critical path.
 
@@ -17,8 +18,9 @@ runs load in seconds.
 
 Solver and integrator: use ``discrete`` + CG. On MuJoCo Warp 4.0.0 elastic flex gave NaN from the first
 step with Newton, and by step 100 with Euler, where C MuJoCo stayed finite (``docs/equivalence.md``).
-Contact and constraint buffers are sized from the readout's slot count with a margin; any world that
-overflows them is labelled OVERFLOW (overflow can silently turn into NaN otherwise).
+Contact and constraint buffers hold ``contacts_per_world`` contacts a world (the shipped scenes make at
+most ~60 spoon-head contacts); any world that overflows them is labelled OVERFLOW, never truncated
+(overflow can silently turn into NaN otherwise).
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ from mjxbite.engines.base import (
     probe_model_warnings,
 )
 from mjxbite.scene import Scene, controls_for
-from mjxbite.schema import Status
+from mjxbite.schema import Phase, Status
 from mjxbite.trajectory import TrajectoryBatch
 
 __all__ = ["WarpEngine"]
@@ -111,12 +113,12 @@ class WarpEngine(Engine):
         self,
         device: str | None = None,
         chunk_steps: int = 250,
-        contact_margin: float = 4.0,
+        contacts_per_world: int = 256,
         precompile_workers: int | None = None,
     ) -> None:
         self.device_name = device
         self.chunk_steps = chunk_steps
-        self.contact_margin = contact_margin
+        self.contacts_per_world = contacts_per_world
         self.precompile_workers = precompile_workers or min(os.cpu_count() or 1, 16)
 
     @classmethod
@@ -150,8 +152,7 @@ class WarpEngine(Engine):
         data0 = mujoco.MjData(model)
         mujoco.mj_setState(model, data0, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
         mujoco.mj_forward(model, data0)
-        slots = scene.layout.contact_slots
-        nconmax = int(self.contact_margin * slots)
+        nconmax = int(self.contacts_per_world)
         njmax = int(4 * nconmax + model.ntendon + model.njnt + model.nv // 4)
         with wp.ScopedDevice(device):
             try:
@@ -167,19 +168,29 @@ class WarpEngine(Engine):
                 return mjw.put_data(model, data0, nworld=nworld, nconmax=nconmax, njmax=njmax)
 
             from mjxbite.engines.warp_kernels import (
+                NACC,
                 NREDUCED,
+                accumulate_contacts,
                 advance,
                 apply_inputs,
                 apply_mocap,
-                readout_addresses,
-                reduce_readout,
+                finish_record,
+                readout_tables,
+                sensor_addresses,
             )
 
             step = wp.zeros(1, dtype=int)
             ctrl_all = wp.array(np.ascontiguousarray(controls.ctrl.transpose(1, 0, 2)), dtype=float)
             chunk = min(self.chunk_steps, nstep)
             ring = wp.zeros((2 * chunk, nworld, NREDUCED), dtype=float)
-            adr = readout_addresses(scene.layout)
+            adr = sensor_addresses(scene.readout.sensors)
+            tables = readout_tables(scene.readout)
+            nsurf = max(1, scene.readout.surface.nsurf if scene.readout.surface is not None else 0)
+            acc = wp.zeros((nworld, NACC), dtype=float)
+            load = wp.zeros((nworld, nsurf), dtype=float)
+            impulse = wp.zeros((nworld, nsurf), dtype=float)
+            live = (plan.phase != int(Phase.DONE)).sum(axis=1)
+            live_steps = wp.array(live.astype(np.int32), dtype=int)
             has_mocap = scene.mocap_id is not None
             if has_mocap:
                 pos_all = wp.array(np.ascontiguousarray(controls.mocap_pos.transpose(1, 0, 2)), dtype=wp.vec3)
@@ -199,9 +210,35 @@ class WarpEngine(Engine):
                     )
                 mjw.step(m, d)
                 wp.launch(
-                    reduce_readout,
+                    accumulate_contacts,
+                    dim=d.naconmax,
+                    inputs=[
+                        m.opt.cone,
+                        tables,
+                        d.nacon,
+                        d.contact.frame,
+                        d.contact.friction,
+                        d.contact.dim,
+                        d.contact.efc_address,
+                        d.contact.adhesion,
+                        d.contact.worldid,
+                        d.contact.dist,
+                        d.contact.pos,
+                        d.contact.geom,
+                        d.contact.flex,
+                        d.contact.elem,
+                        d.contact.vert,
+                        d.efc.force,
+                        d.njmax,
+                        d.flexvert_xpos,
+                    ],
+                    outputs=[acc, load],
+                )
+                wp.launch(
+                    finish_record,
                     dim=nworld,
-                    inputs=[step, 2 * chunk, adr, scene.lip_zone_depth_m, d.sensordata, ring],
+                    inputs=[step, 2 * chunk, model.opt.timestep, live_steps, adr, tables, d.sensordata],
+                    outputs=[acc, load, ring, impulse],
                 )
                 wp.launch(advance, dim=1, inputs=[step])
 
@@ -221,7 +258,8 @@ class WarpEngine(Engine):
                 # capture the graph on the data the run uses (a graph is bound to its arrays).
                 one_step(fresh_data())
                 wp.synchronize()
-                step.zero_()
+                for array in (step, acc, load, impulse):
+                    array.zero_()
                 d = fresh_data()
                 with wp.ScopedCapture() as capture:
                     one_step(d)
@@ -270,5 +308,7 @@ class WarpEngine(Engine):
                 pending = (half, start, stop, event)
             if pending is not None:
                 take_chunk(*pending)
+            if scene.readout.surface is not None:
+                buffer.set_vertex_impulse(impulse.numpy().astype(np.float64))
             run_s = time.perf_counter() - t_run
         return buffer.result(compile_s=compile_s, run_s=run_s, device=f"warp:{device.alias} ({device.name})")

@@ -1,25 +1,71 @@
-"""Warp kernels of the warp engine (a module of their own: Warp reads their annotations at import)."""
+"""Warp kernels of the warp engine (a module of their own: Warp reads their annotations at import).
+
+The readout runs on the device in two launches per step, the same formulas as
+:func:`mjxbite.readout.reduce_step` (held to it by a parity test):
+
+- :func:`accumulate_contacts`, one thread per contact of the whole contact pool: classes the contact
+  (soft tissue or bone), takes its normal force from the constraint forces, adds it to its world's
+  accumulators and, on the flex, to the vertices of the nearest surface triangle;
+- :func:`finish_record`, one thread per world: turns the accumulators and the vertex loads into the
+  step's record in the ring, adds the loads to the per-vertex impulse map and clears both for the next
+  step.
+"""
 
 import warp as wp
+from mujoco_warp._src.support import contact_force_fn
 
-from mjxbite.metrics import REDUCED, SLOT_WIDTH
+from mjxbite.readout import LOADED_VERTEX_MIN_N, NREDUCED, REDUCED, Tissue
 
-__all__ = ["NREDUCED", "advance", "apply_inputs", "apply_mocap", "readout_addresses", "reduce_readout"]
+__all__ = [
+    "NACC",
+    "NREDUCED",
+    "ReadoutTables",
+    "SensorAddresses",
+    "accumulate_contacts",
+    "advance",
+    "apply_inputs",
+    "apply_mocap",
+    "finish_record",
+    "readout_tables",
+    "sensor_addresses",
+]
 
-#: Columns of the reduced record (``mjxbite.metrics.REDUCED_COLUMNS``), as Warp compile-time constants.
-NREDUCED = len(REDUCED)
-_FORCE_MEAN = wp.constant(REDUCED["force_mean_n"])
-_FORCE_SUM = wp.constant(REDUCED["force_sum_n"])
-_COUNT = wp.constant(REDUCED["contact_count"])
-_MAX_FORCE = wp.constant(REDUCED["max_contact_force_n"])
-_NET = wp.constant(REDUCED["net_force_x_n"])
-_LIP = wp.constant(REDUCED["lip_force_n"])
-_JAW = wp.constant(REDUCED["jaw_angle_rad"])
-_TIP = wp.constant(REDUCED["tip_x_m"])
-_KINETIC = wp.constant(REDUCED["kinetic_energy_j"])
-_MIN_DIST = wp.constant(REDUCED["min_contact_dist_m"])
-_FINITE = wp.constant(REDUCED["finite"])
-_SLOT_WIDTH = wp.constant(SLOT_WIDTH)
+_SOFT = wp.constant(int(Tissue.SOFT))
+_BONE = wp.constant(int(Tissue.BONE))
+_LOADED_MIN = wp.constant(LOADED_VERTEX_MIN_N)
+
+# Per-world accumulators of one step (columns of ``acc``; BAD counts contacts whose force is not finite).
+NACC = 10
+A_SUM = wp.constant(0)
+A_COUNT = wp.constant(1)
+A_SOFT = wp.constant(2)
+A_SOFT_N = wp.constant(3)
+A_BONE = wp.constant(4)
+A_BONE_N = wp.constant(5)
+A_LIP = wp.constant(6)
+A_MAX = wp.constant(7)
+A_MIN_DIST = wp.constant(8)
+A_BAD = wp.constant(9)
+
+# Columns of the record (``mjxbite.readout.REDUCED_COLUMNS``) as Warp compile-time constants.
+C_MEAN = wp.constant(REDUCED["force_mean_n"])
+C_SUM = wp.constant(REDUCED["force_sum_n"])
+C_COUNT = wp.constant(REDUCED["contact_count"])
+C_SOFT = wp.constant(REDUCED["soft_force_n"])
+C_SOFT_N = wp.constant(REDUCED["soft_contact_count"])
+C_BONE = wp.constant(REDUCED["bone_force_n"])
+C_BONE_N = wp.constant(REDUCED["bone_contact_count"])
+C_MAX = wp.constant(REDUCED["max_contact_force_n"])
+C_NET = wp.constant(REDUCED["net_force_x_n"])
+C_LIP = wp.constant(REDUCED["lip_force_n"])
+C_JAW = wp.constant(REDUCED["jaw_angle_rad"])
+C_TIP = wp.constant(REDUCED["tip_x_m"])
+C_KINETIC = wp.constant(REDUCED["kinetic_energy_j"])
+C_MIN_DIST = wp.constant(REDUCED["min_contact_dist_m"])
+C_PEAK_LOAD = wp.constant(REDUCED["peak_vertex_load_n"])
+C_PRESSURE = wp.constant(REDUCED["peak_pressure_kpa"])
+C_AREA = wp.constant(REDUCED["loaded_area_mm2"])
+C_FINITE = wp.constant(REDUCED["finite"])
 
 
 @wp.kernel
@@ -47,21 +93,18 @@ def apply_mocap(
 
 
 @wp.struct
-class ReadoutAddresses:
-    """Where the reduction reads in sensordata (``mjxbite.metrics.ReadoutLayout``)."""
+class SensorAddresses:
+    """Where the record's non-contact columns sit in sensordata (``mjxbite.readout.SensorLayout``)."""
 
-    contact: int
-    slots: int
     net: int
     jaw: int
     tip: int
     kinetic: int
 
 
-def readout_addresses(layout) -> ReadoutAddresses:
-    """The kernel's view of a ``mjxbite.metrics.ReadoutLayout``."""
-    adr = ReadoutAddresses()
-    adr.contact, adr.slots = layout.contact_adr, layout.contact_slots
+def sensor_addresses(layout) -> SensorAddresses:
+    """The kernel's view of a ``mjxbite.readout.SensorLayout``."""
+    adr = SensorAddresses()
     adr.net, adr.jaw, adr.tip, adr.kinetic = (
         layout.net_adr,
         layout.jaw_adr,
@@ -71,51 +114,253 @@ def readout_addresses(layout) -> ReadoutAddresses:
     return adr
 
 
+@wp.struct
+class ReadoutTables:
+    """``mjxbite.readout.ReadoutSpec`` on the device (surface tables have one dummy row without a flex)."""
+
+    geom_tissue: wp.array(dtype=int)
+    geom_is_spoon: wp.array(dtype=int)
+    lip_zone_depth_m: float
+    has_surface: int
+    triangles: wp.array2d(dtype=int)
+    vertex_slot: wp.array(dtype=int)
+    vertex_area_m2: wp.array(dtype=float)
+    elem_candidates: wp.array2d(dtype=int)
+    vert_candidates: wp.array2d(dtype=int)
+
+
+def readout_tables(spec) -> ReadoutTables:
+    """A ``mjxbite.readout.ReadoutSpec`` as device arrays (on Warp's current device)."""
+    import numpy as np
+
+    tables = ReadoutTables()
+    is_spoon = np.zeros(len(spec.geom_tissue), dtype=np.int32)
+    is_spoon[spec.spoon_geoms] = 1
+    tables.geom_tissue = wp.array(spec.geom_tissue.astype(np.int32), dtype=int)
+    tables.geom_is_spoon = wp.array(is_spoon, dtype=int)
+    tables.lip_zone_depth_m = float(spec.lip_zone_depth_m)
+    surface = spec.surface
+    tables.has_surface = int(surface is not None)
+    if surface is None:
+        none = np.full((1, 1), -1, dtype=np.int32)
+        surface_arrays = (np.zeros((1, 3), np.int32), np.zeros(1, np.int32), np.ones(1), none, none)
+    else:
+        surface_arrays = (
+            surface.triangles,
+            surface.vertex_slot,
+            surface.vertex_area_m2,
+            surface.elem_candidates,
+            surface.vert_candidates,
+        )
+    tri, slot, area, elem, vert = surface_arrays
+    tables.triangles = wp.array(np.ascontiguousarray(tri, dtype=np.int32), dtype=int)
+    tables.vertex_slot = wp.array(np.ascontiguousarray(slot, dtype=np.int32), dtype=int)
+    tables.vertex_area_m2 = wp.array(np.ascontiguousarray(area, dtype=np.float32), dtype=float)
+    tables.elem_candidates = wp.array(np.ascontiguousarray(elem, dtype=np.int32), dtype=int)
+    tables.vert_candidates = wp.array(np.ascontiguousarray(vert, dtype=np.int32), dtype=int)
+    return tables
+
+
+@wp.func
+def _nearest_triangle(
+    tables: ReadoutTables,
+    xpos: wp.array2d(dtype=wp.vec3),
+    world: int,
+    point: wp.vec3,
+    elem: int,
+    vert: int,
+) -> wp.vec4:
+    """(triangle, w0, w1, w2) of the nearest candidate triangle (triangle -1 if none): readout's rule."""
+    best = float(1.0e30)
+    best_tri = int(-1)
+    best_w = wp.vec3(0.0, 0.0, 0.0)
+    for k in range(tables.elem_candidates.shape[1]):
+        tri = int(-1)
+        if elem >= 0:
+            tri = tables.elem_candidates[elem, k]
+        elif vert >= 0:
+            tri = tables.vert_candidates[vert, k]
+        if tri >= 0:
+            a = xpos[world, tables.triangles[tri, 0]]
+            b = xpos[world, tables.triangles[tri, 1]]
+            c = xpos[world, tables.triangles[tri, 2]]
+            e0 = b - a
+            e1 = c - a
+            ep = point - a
+            d00 = wp.dot(e0, e0)
+            d01 = wp.dot(e0, e1)
+            d11 = wp.dot(e1, e1)
+            d20 = wp.dot(ep, e0)
+            d21 = wp.dot(ep, e1)
+            den = d00 * d11 - d01 * d01
+            v = float(1.0 / 3.0)
+            w = float(1.0 / 3.0)
+            if den > 1.0e-30:
+                v = (d11 * d20 - d01 * d21) / den
+                w = (d00 * d21 - d01 * d20) / den
+            bary = wp.vec3(wp.max(1.0 - v - w, 0.0), wp.max(v, 0.0), wp.max(w, 0.0))
+            bary = bary / (bary[0] + bary[1] + bary[2])
+            closest = bary[0] * a + bary[1] * b + bary[2] * c
+            gap = wp.length(point - closest)
+            if gap < best:
+                best = gap
+                best_tri = tri
+                best_w = bary
+    return wp.vec4(float(best_tri), best_w[0], best_w[1], best_w[2])
+
+
 @wp.kernel
-def reduce_readout(
+def accumulate_contacts(
+    # Model:
+    opt_cone: int,
+    tables: ReadoutTables,
+    # Data in:
+    nacon: wp.array(dtype=int),
+    contact_frame: wp.array(dtype=wp.mat33),
+    contact_friction: wp.array(dtype=wp.types.vector(5, float)),
+    contact_dim: wp.array(dtype=int),
+    contact_efc_address: wp.array2d(dtype=int),
+    contact_adhesion: wp.array(dtype=float),
+    contact_worldid: wp.array(dtype=int),
+    contact_dist: wp.array(dtype=float),
+    contact_pos: wp.array(dtype=wp.vec3),
+    contact_geom: wp.array(dtype=wp.vec2i),
+    contact_flex: wp.array(dtype=wp.vec2i),
+    contact_elem: wp.array(dtype=wp.vec2i),
+    contact_vert: wp.array(dtype=wp.vec2i),
+    efc_force: wp.array2d(dtype=float),
+    njmax: int,
+    flexvert_xpos: wp.array2d(dtype=wp.vec3),
+    # Out:
+    acc: wp.array2d(dtype=float),
+    load: wp.array2d(dtype=float),
+):
+    i = wp.tid()
+    if i >= nacon[0] or contact_efc_address[i, 0] < 0:
+        return
+    geom = contact_geom[i]
+    spoon0 = int(0)
+    spoon1 = int(0)
+    if geom[0] >= 0:
+        spoon0 = tables.geom_is_spoon[geom[0]]
+    if geom[1] >= 0:
+        spoon1 = tables.geom_is_spoon[geom[1]]
+    if spoon0 == spoon1:
+        return
+    other = int(0)
+    if spoon0 == 1:
+        other = 1
+    on_flex = contact_flex[i][other] >= 0
+    tissue = _SOFT
+    if not on_flex:
+        tissue = tables.geom_tissue[geom[other]]
+    if tissue != _SOFT and tissue != _BONE:
+        return
+    world = contact_worldid[i]
+    force = contact_force_fn(
+        opt_cone,
+        contact_frame,
+        contact_friction,
+        contact_dim,
+        contact_efc_address,
+        contact_adhesion,
+        efc_force,
+        njmax,
+        nacon,
+        world,
+        i,
+        False,
+    )
+    normal = force[0]
+    if not wp.isfinite(normal):
+        wp.atomic_add(acc, world, A_BAD, 1.0)
+    wp.atomic_add(acc, world, A_SUM, normal)
+    wp.atomic_add(acc, world, A_COUNT, 1.0)
+    wp.atomic_max(acc, world, A_MAX, normal)
+    wp.atomic_min(acc, world, A_MIN_DIST, contact_dist[i])
+    if tissue == _BONE:
+        wp.atomic_add(acc, world, A_BONE, normal)
+        wp.atomic_add(acc, world, A_BONE_N, 1.0)
+        return
+    wp.atomic_add(acc, world, A_SOFT, normal)
+    wp.atomic_add(acc, world, A_SOFT_N, 1.0)
+    pos = contact_pos[i]
+    if pos[0] > -tables.lip_zone_depth_m:
+        wp.atomic_add(acc, world, A_LIP, normal)
+    if on_flex and tables.has_surface == 1:
+        hit = _nearest_triangle(
+            tables, flexvert_xpos, world, pos, contact_elem[i][other], contact_vert[i][other]
+        )
+        tri = int(hit[0])
+        if tri >= 0:
+            for k in range(3):
+                slot = tables.vertex_slot[tables.triangles[tri, k]]
+                wp.atomic_add(load, world, slot, normal * hit[k + 1])
+
+
+@wp.kernel
+def finish_record(
     step: wp.array(dtype=int),
     ring_len: int,
-    adr: ReadoutAddresses,
-    lip_zone_depth_m: float,
+    dt: float,
+    live_steps: wp.array(dtype=int),
+    adr: SensorAddresses,
+    tables: ReadoutTables,
     sensordata: wp.array2d(dtype=float),
+    acc: wp.array2d(dtype=float),
+    load: wp.array2d(dtype=float),
     ring: wp.array3d(dtype=float),
+    impulse: wp.array2d(dtype=float),
 ):
-    """One world's step reduced to the record of ``mjxbite.metrics.reduce_readout``, into the ring."""
+    """One world's step record into the ring; its loads into the impulse map; accumulators cleared."""
     world = wp.tid()
     row = step[0] % ring_len
-    found = sensordata[world, adr.contact]
-    n = wp.min(int(found), adr.slots)
-    total = wp.float32(0.0)
-    biggest = wp.float32(0.0)
-    lip = wp.float32(0.0)
-    deepest = wp.float32(0.0)
-    for k in range(n):
-        base = adr.contact + k * _SLOT_WIDTH
-        normal = sensordata[world, base + 1]
-        total += normal
-        biggest = wp.max(biggest, normal)
-        deepest = wp.min(deepest, sensordata[world, base + 4])
-        if sensordata[world, base + 5] > -lip_zone_depth_m:
-            lip += normal
-    finite = wp.float32(1.0)
+    count = acc[world, A_COUNT]
+    total = acc[world, A_SUM]
+    mean = float(0.0)
+    if count > 0.0:
+        mean = total / count
+    ring[row, world, C_MEAN] = mean
+    ring[row, world, C_SUM] = total
+    ring[row, world, C_COUNT] = count
+    ring[row, world, C_SOFT] = acc[world, A_SOFT]
+    ring[row, world, C_SOFT_N] = acc[world, A_SOFT_N]
+    ring[row, world, C_BONE] = acc[world, A_BONE]
+    ring[row, world, C_BONE_N] = acc[world, A_BONE_N]
+    ring[row, world, C_MAX] = acc[world, A_MAX]
+    ring[row, world, C_LIP] = acc[world, A_LIP]
+    ring[row, world, C_MIN_DIST] = acc[world, A_MIN_DIST]
+    for j in range(3):
+        ring[row, world, C_NET + j] = sensordata[world, adr.net + j]
+        ring[row, world, C_TIP + j] = sensordata[world, adr.tip + j]
+    ring[row, world, C_JAW] = sensordata[world, adr.jaw]
+    ring[row, world, C_KINETIC] = sensordata[world, adr.kinetic]
+    finite = float(1.0)
+    if acc[world, A_BAD] > 0.0:
+        finite = 0.0
     for i in range(sensordata.shape[1]):
         if not wp.isfinite(sensordata[world, i]):
             finite = 0.0
-    mean = wp.float32(0.0)
-    if n > 0:
-        mean = total / wp.float32(n)
-    ring[row, world, _FORCE_MEAN] = mean
-    ring[row, world, _FORCE_SUM] = total
-    ring[row, world, _COUNT] = found
-    ring[row, world, _MAX_FORCE] = biggest
-    for j in range(3):
-        ring[row, world, _NET + j] = sensordata[world, adr.net + j]
-        ring[row, world, _TIP + j] = sensordata[world, adr.tip + j]
-    ring[row, world, _LIP] = lip
-    ring[row, world, _JAW] = sensordata[world, adr.jaw]
-    ring[row, world, _KINETIC] = sensordata[world, adr.kinetic]
-    ring[row, world, _MIN_DIST] = deepest
-    ring[row, world, _FINITE] = finite
+    peak = float(0.0)
+    pressure = float(0.0)
+    area = float(0.0)
+    live = step[0] < live_steps[world]
+    if tables.has_surface == 1:
+        for v in range(load.shape[1]):
+            value = load[world, v]
+            peak = wp.max(peak, value)
+            pressure = wp.max(pressure, value / tables.vertex_area_m2[v])
+            if value >= _LOADED_MIN:
+                area += tables.vertex_area_m2[v]
+            if live:
+                impulse[world, v] = impulse[world, v] + value * dt
+            load[world, v] = 0.0
+    ring[row, world, C_PEAK_LOAD] = peak
+    ring[row, world, C_PRESSURE] = pressure / 1000.0
+    ring[row, world, C_AREA] = area * 1.0e6
+    ring[row, world, C_FINITE] = finite
+    for k in range(acc.shape[1]):
+        acc[world, k] = 0.0
 
 
 @wp.kernel

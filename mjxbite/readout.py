@@ -1,0 +1,305 @@
+"""The readout stage: one world-step's spoon-head contacts -> one small per-step record (+ vertex loads).
+
+Every engine hands this stage *every* spoon-head contact of a step (C MuJoCo's ``data.contact``, MJX's
+contact arrays, MuJoCo Warp's contact pool on the device), so nothing is capped: the paper's f_t, the
+summed forces, the lip force and the penetration check all see every contact. This module is the host
+reference; MuJoCo Warp computes the same record on the device (``mjxbite.engines.warp_kernels``, held to
+:func:`reduce_step` by a parity test) and MJX-JAX in JAX (same formulas).
+
+Each contact is classed by what the spoon touches (:class:`Tissue`): the soft head (a flex, or a rigid
+tier's tissue proxy geoms) or bone (the skull and mandible geoms). Soft-tissue contact forces are also
+given to the head's surface vertices by one rule (:func:`contact_vertex_weights`), identical on every
+engine: among the surface triangles around the element (or vertex) the engine reports, take the one
+nearest to the contact point; split the normal force over its three vertices by the barycentric
+weights of the contact point projected onto it (negative weights clipped, then renormalised).
+Summed per vertex this is the per-vertex load (N); over the vertex's rest area, the pressure (kPa).
+
+A scene has at most one flex (the head), so element and vertex ids are the flex's own. Imports numpy
+only: the scene builds the tables (:class:`SurfaceMap`, :class:`ReadoutSpec`) from a
+compiled model.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "LOADED_VERTEX_MIN_N",
+    "NREDUCED",
+    "REDUCED",
+    "REDUCED_COLUMNS",
+    "ReadoutSpec",
+    "SensorLayout",
+    "StepContacts",
+    "SurfaceMap",
+    "Tissue",
+    "build_surface_map",
+    "contact_vertex_weights",
+    "reduce_step",
+]
+
+#: The per-step record every engine reduces its contacts and sensors to.
+REDUCED_COLUMNS: tuple[str, ...] = (
+    "force_mean_n",  # f_t: mean normal force over every spoon-head contact (0 without contact)
+    "force_sum_n",  # summed normal force over every spoon-head contact (soft + bone)
+    "contact_count",  # every spoon-head contact
+    "soft_force_n",  # summed normal force on soft tissue
+    "soft_contact_count",
+    "bone_force_n",  # summed normal force on bone (skull, mandible)
+    "bone_contact_count",
+    "max_contact_force_n",
+    "net_force_x_n",
+    "net_force_y_n",
+    "net_force_z_n",
+    "lip_force_n",  # summed normal force of the soft contacts in front of the lip-zone depth
+    "jaw_angle_rad",
+    "tip_x_m",
+    "tip_y_m",
+    "tip_z_m",
+    "kinetic_energy_j",
+    "min_contact_dist_m",  # most negative distance (deepest penetration) of every contact, 0 if none
+    "peak_vertex_load_n",  # largest per-vertex load of the step
+    "peak_pressure_kpa",  # largest per-vertex load over its rest area
+    "loaded_area_mm2",  # rest area of the vertices carrying at least LOADED_VERTEX_MIN_N
+    "finite",  # 1 if every input of the step is finite
+)
+REDUCED = {name: i for i, name in enumerate(REDUCED_COLUMNS)}
+NREDUCED = len(REDUCED_COLUMNS)
+
+#: A vertex counts towards the loaded area from this load on (a contact's clipped barycentric weights
+#: leave tiny shares on neighbours that carry nothing a person would feel).
+LOADED_VERTEX_MIN_N = 0.01
+
+
+class Tissue(enum.IntEnum):
+    """What a contact's non-spoon side is."""
+
+    NONE = 0  # not a spoon-head contact (e.g. the spoon itself, an arm link)
+    SOFT = 1  # the soft head: a flex, or a rigid tier's tissue proxy
+    BONE = 2  # rigid skull or mandible geoms
+
+
+@dataclass(frozen=True)
+class SensorLayout:
+    """Where the non-contact readout sits in ``sensordata``."""
+
+    net_adr: int
+    jaw_adr: int
+    tip_pos_adr: int
+    kinetic_adr: int
+    nsensordata: int
+
+
+@dataclass(frozen=True)
+class SurfaceMap:
+    """The soft head's outer surface, for per-vertex loads (vertex ids are flex-local)."""
+
+    triangles: np.ndarray  # (ntri, 3) int32: surface (shell) triangles
+    surface_vertices: np.ndarray  # (nsurf,) int32: flex vertices on the surface, ascending
+    vertex_slot: np.ndarray  # (nvert,) int32: index into surface_vertices, -1 for interior vertices
+    vertex_area_m2: np.ndarray  # (nsurf,) rest area per surface vertex (a third of each triangle)
+    rest_positions_m: np.ndarray  # (nsurf, 3) rest positions of the surface vertices
+    elem_candidates: np.ndarray  # (nelem, K) int32: triangles to search for a contact on an element
+    vert_candidates: np.ndarray  # (nvert, K) int32: the same for a contact on a vertex
+
+    @property
+    def nsurf(self) -> int:
+        return int(self.surface_vertices.size)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The surface as a results file keeps it: rest ``vertices``, ``triangles`` indexing them, areas."""
+        return {
+            "vertices": self.rest_positions_m,
+            "triangles": self.vertex_slot[self.triangles],
+            "vertex_area_m2": self.vertex_area_m2,
+        }
+
+
+@dataclass(frozen=True)
+class ReadoutSpec:
+    """Everything the reduction needs to know about a scene, as plain arrays."""
+
+    sensors: SensorLayout
+    geom_tissue: np.ndarray  # (ngeom,) int8 Tissue of each geom as the spoon's partner
+    spoon_geoms: np.ndarray  # (nspoon,) int32
+    lip_zone_depth_m: float
+    surface: SurfaceMap | None
+
+
+@dataclass(frozen=True)
+class StepContacts:
+    """One world-step's contacts, as every engine can report them (n contacts, any order)."""
+
+    normal_n: np.ndarray  # (n,) normal force
+    dist_m: np.ndarray  # (n,)
+    pos_m: np.ndarray  # (n, 3)
+    geom: np.ndarray  # (n, 2) geom ids, -1 for a flex side
+    flex: np.ndarray  # (n, 2) flex ids, -1 for a geom side
+    elem: np.ndarray  # (n, 2) element ids, -1 where none
+    vert: np.ndarray  # (n, 2) vertex ids, -1 where none
+
+
+def _incident(triangles: np.ndarray, nvert: int) -> list[list[int]]:
+    inc: list[list[int]] = [[] for _ in range(nvert)]
+    for t, tri in enumerate(triangles):
+        for v in tri:
+            inc[int(v)].append(t)
+    return inc
+
+
+def _pad(rows: list[list[int]], width: int) -> np.ndarray:
+    out = np.full((len(rows), width), -1, dtype=np.int32)
+    for i, r in enumerate(rows):
+        out[i, : len(r)] = r
+    return out
+
+
+def build_surface_map(
+    triangles: np.ndarray, elements: np.ndarray, rest_positions_m: np.ndarray
+) -> SurfaceMap:
+    """Tables of :class:`SurfaceMap` from the shell triangles, the elements and the rest positions.
+
+    An element (or vertex) with no surface vertex of its own searches the triangles around the surface
+    vertex nearest to it at rest, so every contact finds a triangle.
+    """
+    triangles = np.asarray(triangles, dtype=np.int32).reshape(-1, 3)
+    elements = np.asarray(elements, dtype=np.int32)
+    rest = np.asarray(rest_positions_m, dtype=np.float64)
+    nvert = len(rest)
+    surface = np.unique(triangles)
+    slot = np.full(nvert, -1, dtype=np.int32)
+    slot[surface] = np.arange(surface.size, dtype=np.int32)
+    a, b, c = (rest[triangles[:, k]] for k in range(3))
+    tri_area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    area = np.zeros(surface.size)
+    for k in range(3):
+        np.add.at(area, slot[triangles[:, k]], tri_area / 3.0)
+    incident = _incident(triangles, nvert)
+    surf_pos = rest[surface]
+
+    def nearest_surface(point: np.ndarray) -> int:
+        return int(surface[np.argmin(np.linalg.norm(surf_pos - point, axis=1))])
+
+    vert_rows = [incident[v] if incident[v] else incident[nearest_surface(rest[v])] for v in range(nvert)]
+    elem_rows = []
+    for elem in elements:
+        rows = sorted({t for v in elem for t in incident[int(v)]})
+        elem_rows.append(rows or incident[nearest_surface(rest[elem].mean(axis=0))])
+    # One width for both tables, so a contact's candidates come from either without reshaping.
+    width = max(len(r) for r in [*vert_rows, *elem_rows])
+    return SurfaceMap(
+        triangles=triangles,
+        surface_vertices=surface.astype(np.int32),
+        vertex_slot=slot,
+        vertex_area_m2=area,
+        rest_positions_m=surf_pos,
+        elem_candidates=_pad(elem_rows, width),
+        vert_candidates=_pad(vert_rows, width),
+    )
+
+
+def contact_vertex_weights(
+    point_m: np.ndarray, candidates: np.ndarray, surface: SurfaceMap, vertex_pos_m: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Surface slots (n, 3) and weights (n, 3) that contacts at ``point_m`` (n, 3) load.
+
+    ``candidates`` (n, K) are each contact's triangles to search (-1 padded), ``vertex_pos_m`` the flex's
+    current vertex positions (nvert, 3). The nearest candidate (lowest index among equals) wins.
+    """
+    valid = candidates >= 0
+    tri = surface.triangles[np.where(valid, candidates, 0)]  # (n, K, 3)
+    a, b, c = (vertex_pos_m[tri[..., k]] for k in range(3))
+    e0, e1, ep = b - a, c - a, point_m[:, None, :] - a
+    d00 = np.einsum("nki,nki->nk", e0, e0)
+    d01 = np.einsum("nki,nki->nk", e0, e1)
+    d11 = np.einsum("nki,nki->nk", e1, e1)
+    d20 = np.einsum("nki,nki->nk", ep, e0)
+    d21 = np.einsum("nki,nki->nk", ep, e1)
+    den = d00 * d11 - d01 * d01
+    ok = den > 1e-30
+    v = np.where(ok, (d11 * d20 - d01 * d21) / np.where(ok, den, 1.0), 1.0 / 3.0)
+    w = np.where(ok, (d00 * d21 - d01 * d20) / np.where(ok, den, 1.0), 1.0 / 3.0)
+    bary = np.clip(np.stack([1.0 - v - w, v, w], axis=-1), 0.0, None)
+    bary /= bary.sum(axis=-1, keepdims=True)
+    closest = bary[..., 0:1] * a + bary[..., 1:2] * b + bary[..., 2:3] * c
+    gap = np.where(valid, np.linalg.norm(point_m[:, None, :] - closest, axis=-1), np.inf)
+    best = np.argmin(gap, axis=1)
+    rows = np.arange(len(point_m))
+    return surface.vertex_slot[tri[rows, best]], bary[rows, best]
+
+
+def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.ndarray]:
+    """Each contact's Tissue and the side (0/1) that is not the spoon."""
+    geom = contacts.geom
+    spoon = np.isin(geom, spec.spoon_geoms)
+    other = np.where(spoon[:, 0], 1, 0)
+    rows = np.arange(len(geom))
+    is_spoon_contact = spoon.any(axis=1) & ~spoon.all(axis=1)
+    other_geom = geom[rows, other]
+    on_flex = contacts.flex[rows, other] >= 0
+    tissue = np.where(
+        on_flex, int(Tissue.SOFT), spec.geom_tissue[np.clip(other_geom, 0, None)].astype(np.int64)
+    )
+    return np.where(is_spoon_contact, tissue, int(Tissue.NONE)), other
+
+
+def reduce_step(
+    contacts: StepContacts,
+    sensordata: np.ndarray,
+    spec: ReadoutSpec,
+    flex_vertex_pos_m: np.ndarray | None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The step's record (``REDUCED_COLUMNS``) and per-surface-vertex load (nsurf,) in float64.
+
+    ``flex_vertex_pos_m`` is the soft head's current vertex positions (nvert, 3), None without a flex.
+    """
+    out = np.zeros(NREDUCED)
+    tissue, other = _partner(contacts, spec)
+    head = tissue != int(Tissue.NONE)
+    normal = np.where(head, contacts.normal_n, 0.0)
+    soft = tissue == int(Tissue.SOFT)
+    bone = tissue == int(Tissue.BONE)
+    count = int(head.sum())
+    out[REDUCED["force_sum_n"]] = normal.sum()
+    out[REDUCED["force_mean_n"]] = normal.sum() / count if count else 0.0
+    out[REDUCED["contact_count"]] = count
+    out[REDUCED["soft_force_n"]] = normal[soft].sum()
+    out[REDUCED["soft_contact_count"]] = soft.sum()
+    out[REDUCED["bone_force_n"]] = normal[bone].sum()
+    out[REDUCED["bone_contact_count"]] = bone.sum()
+    out[REDUCED["max_contact_force_n"]] = normal.max(initial=0.0)
+    lip = soft & (contacts.pos_m[:, 0] > -spec.lip_zone_depth_m)
+    out[REDUCED["lip_force_n"]] = normal[lip].sum()
+    out[REDUCED["min_contact_dist_m"]] = np.where(head, contacts.dist_m, 0.0).min(initial=0.0)
+    s = spec.sensors
+    net = REDUCED["net_force_x_n"]
+    out[net : net + 3] = sensordata[s.net_adr : s.net_adr + 3]
+    out[REDUCED["jaw_angle_rad"]] = sensordata[s.jaw_adr]
+    tip = REDUCED["tip_x_m"]
+    out[tip : tip + 3] = sensordata[s.tip_pos_adr : s.tip_pos_adr + 3]
+    out[REDUCED["kinetic_energy_j"]] = sensordata[s.kinetic_adr]
+    finite = np.isfinite(sensordata).all() and np.isfinite(contacts.normal_n).all()
+    surface = spec.surface
+    load = np.zeros(surface.nsurf if surface is not None else 0)
+    on_flex = soft & (contacts.flex[np.arange(len(other)), other] >= 0)
+    if surface is not None and flex_vertex_pos_m is not None and on_flex.any():
+        finite = finite and np.isfinite(flex_vertex_pos_m).all()
+        idx = np.flatnonzero(on_flex)
+        elem = contacts.elem[idx, other[idx]]
+        vert = contacts.vert[idx, other[idx]]
+        cand = np.where(
+            (elem >= 0)[:, None],
+            surface.elem_candidates[np.clip(elem, 0, None)],
+            surface.vert_candidates[np.clip(vert, 0, None)],
+        )
+        slots, weights = contact_vertex_weights(contacts.pos_m[idx], cand, surface, flex_vertex_pos_m)
+        np.add.at(load, slots.ravel(), (weights * normal[idx, None]).ravel())
+        pressure = load / surface.vertex_area_m2
+        out[REDUCED["peak_vertex_load_n"]] = load.max()
+        out[REDUCED["peak_pressure_kpa"]] = pressure.max() / 1000.0
+        out[REDUCED["loaded_area_mm2"]] = surface.vertex_area_m2[load >= LOADED_VERTEX_MIN_N].sum() * 1e6
+    out[REDUCED["finite"]] = float(finite)
+    return out, load
