@@ -27,6 +27,7 @@ import os
 import struct
 import tempfile
 import time
+import warnings
 import zlib
 from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
@@ -41,16 +42,19 @@ __all__ = [
     "FORMAT_NAME",
     "FORMAT_VERSION",
     "StoreError",
+    "StoreFormatWarning",
     "SweepStore",
     "load",
     "load_attrs",
+    "load_maps",
     "load_traces",
 ]
 
 #: Value of the root attribute ``mjxbite_format`` that marks an mjxbite sweep results file.
 FORMAT_NAME = "mjxbite.sweep"
-#: Root attribute ``format_version``; bumped on any incompatible layout change.
-FORMAT_VERSION = 1
+#: Root attribute ``format_version``; bumped on any incompatible layout change. 2: every contact read
+#: (format 1 read the 32 strongest), soft-tissue / bone / per-vertex metrics, per-vertex maps.
+FORMAT_VERSION = 2
 
 #: Root attributes owned by the store (a provenance entry may repeat one only with the same value).
 RESERVED_ATTRS = (
@@ -75,6 +79,14 @@ _JREC = struct.Struct("<QII")  # offset, length, crc32(offset, length, data)
 _LOCK_TIMEOUT_S = 120.0
 _TRACE_CHUNK_BYTES = 1 << 20
 _LIBVER = ("v108", "latest")  # 1.8 format: attributes larger than 64 KiB (config text, model XML)
+
+
+#: What changed with the current format, for the messages about older files.
+_FORMAT_CHANGE = "every spoon-head contact read, soft-tissue, bone and per-vertex metrics"
+
+
+class StoreFormatWarning(UserWarning):
+    """A results file from an older format: it loads, but lacks what the current format adds."""
 
 
 class StoreError(Exception):
@@ -417,6 +429,7 @@ class SweepStore:
         self.dt = 0.0
         self.trace_fields: dict[str, tuple[tuple[int, ...], np.dtype]] = {}
         self.metric_names: tuple[str, ...] = ()
+        self.nsurf = 0  # surface vertices of the per-vertex maps (0: the file keeps none)
         self._done = np.zeros(0, dtype=bool)
 
     # -- construction ------------------------------------------------------------------------------
@@ -461,10 +474,15 @@ class SweepStore:
         provenance: Mapping[str, str | float | int],
         trace_fields: Mapping[str, tuple[tuple[int, ...], np.dtype]] = schema.TRACE_FIELDS,
         metric_names: Sequence[str] = schema.METRIC_NAMES,
+        surface: Mapping[str, np.ndarray] | None = None,
         force: bool = False,
         durable: bool = True,
     ) -> SweepStore:
         """Create a new results file with every trajectory pending.
+
+        ``surface`` (``vertices`` (nsurf, 3) m, ``triangles`` (ntri, 3) indices into them,
+        ``vertex_area_m2`` (nsurf,)) is the soft head's surface: the file then keeps one map per
+        trajectory and ``schema.MAP_NAMES`` entry over its vertices (``load_maps``).
 
         Refuses an existing ``path`` unless ``force`` (then the new file is built in a temporary file in
         the same folder and renamed over the old one). ``durable`` fsyncs at every commit (survives power
@@ -486,6 +504,7 @@ class SweepStore:
             raise StoreError(f"{path}: config_text must be a str, got {type(config_text).__name__}")
         fields = cls._check_fields(path, trace_fields)
         metrics = cls._check_metric_names(path, metric_names)
+        surf = cls._check_surface(path, surface)
         prov = _check_attrs(path, provenance, "provenance")
         sha = hashlib.sha256(config_text.encode()).hexdigest()
         own = {
@@ -545,6 +564,16 @@ class SweepStore:
                         shuffle=True,
                         fillvalue=_fill_value(dtype),
                     )
+                if surf is not None:
+                    sg = h5.create_group("surface")
+                    for name, arr in surf.items():
+                        sg.create_dataset(name, data=arr)
+                    mg = h5.create_group("maps")
+                    nsurf = len(surf["vertices"])
+                    for name in schema.MAP_NAMES:
+                        mg.create_dataset(
+                            name, shape=(n, nsurf), dtype="f4", chunks=(1, nsurf), fillvalue=np.nan
+                        )
             if durable:
                 with open(tmp, "rb+") as fh:
                     os.fsync(fh.fileno())
@@ -555,6 +584,7 @@ class SweepStore:
             store = cls(path, jfd, durable=durable)
             store.n, store.nstep, store.dt = len(params), nstep, dt
             store.trace_fields, store.metric_names = fields, metrics
+            store.nsurf = 0 if surf is None else len(surf["vertices"])
             store._done = np.zeros(len(params), dtype=bool)
             store._attach()
             return store
@@ -586,6 +616,13 @@ class SweepStore:
         try:
             with _open_read(path) as h5, _guard(path):  # validates the committed state, changes nothing
                 attrs = {k: _decode(v) for k, v in h5.attrs.items()}
+                version = int(attrs.get("format_version", -1))
+                if version < FORMAT_VERSION:
+                    raise StoreError(
+                        f"{path} was written in results format {version}; this mjxbite writes format "
+                        f"{FORMAT_VERSION} ({_FORMAT_CHANGE}), so its trajectories cannot be continued in it: "
+                        "pass --force to start it again or choose another --out (the old file still loads)"
+                    )
                 sha = hashlib.sha256(config_text.encode()).hexdigest()
                 if attrs.get("config_sha256") != sha:
                     raise StoreError(
@@ -601,6 +638,7 @@ class SweepStore:
                     name: (tuple(h5["traces"][name].shape[2:]), h5["traces"][name].dtype)
                     for name in _decode(h5["traces"].attrs["names"])
                 }
+                store.nsurf = int(h5["surface"]["vertices"].shape[0]) if "surface" in h5 else 0
                 store._done = h5["done"][...].astype(bool)
                 if store._done.shape != (store.n,):
                     raise _unreadable(path, "the done flags do not match n_trajectories")
@@ -707,11 +745,49 @@ class SweepStore:
         return out
 
     @staticmethod
+    def _check_surface(path: str, surface: Mapping[str, Any] | None) -> dict[str, np.ndarray] | None:
+        if surface is None:
+            return None
+        try:
+            verts = np.asarray(surface["vertices"], dtype=np.float64)
+            tris = np.asarray(surface["triangles"], dtype=np.int32)
+            area = np.asarray(surface["vertex_area_m2"], dtype=np.float64)
+        except (KeyError, TypeError, ValueError) as exc:
+            raise StoreError(
+                f"{path}: surface must hold numeric vertices, triangles and vertex_area_m2 ({_reason(exc)})"
+            ) from exc
+        n = len(verts)
+        if verts.ndim != 2 or verts.shape[1] != 3 or n == 0 or tris.ndim != 2 or tris.shape[1] != 3:
+            raise StoreError(f"{path}: surface vertices must be (n, 3) and triangles (m, 3)")
+        if area.shape != (n,) or (tris.size and (tris.min() < 0 or tris.max() >= n)):
+            raise StoreError(
+                f"{path}: surface vertex_area_m2 must be ({n},) and triangles index its vertices"
+            )
+        return {"vertices": verts, "triangles": tris, "vertex_area_m2": area}
+
+    @staticmethod
     def _check_metric_names(path: str, names: Sequence[str]) -> tuple[str, ...]:
         names = tuple(names)
         if len(set(names)) != len(names) or any(not isinstance(m, str) or not m or "/" in m for m in names):
             raise StoreError(f"{path}: metric names must be unique non-empty str without '/': {names!r}")
         return names
+
+    def _check_maps(self, maps: Mapping[str, Any] | None, b: int) -> dict[str, np.ndarray]:
+        p = self._path
+        if not self.nsurf:
+            if maps:
+                raise StoreError(f"{p}: this file has no surface, so it keeps no maps; got {sorted(maps)}")
+            return {}
+        if maps is None or sorted(maps) != sorted(schema.MAP_NAMES):
+            got = None if maps is None else sorted(maps)
+            raise StoreError(f"{p}: maps must be {sorted(schema.MAP_NAMES)}, got {got}")
+        out = {}
+        for name in schema.MAP_NAMES:
+            arr = np.asarray(maps[name])
+            if arr.shape != (b, self.nsurf) or arr.dtype.kind not in "biuf":
+                raise StoreError(f"{p}: map {name!r} must be numeric ({b}, {self.nsurf}), got {arr.shape}")
+            out[name] = arr.astype(np.float32)
+        return out
 
     def _check_batch(self, indices, traces, metrics, status, failed_step, messages):
         p = self._path
@@ -840,11 +916,16 @@ class SweepStore:
         status: np.ndarray,
         failed_step: np.ndarray,
         messages: Sequence[str],
+        maps: Mapping[str, np.ndarray] | None = None,
     ) -> None:
-        """Store one batch of complete trajectories atomically (data first, then the done flags)."""
+        """Store one batch of complete trajectories atomically (data first, then the done flags).
+
+        ``maps`` ({``schema.MAP_NAMES`` entry: (b, nsurf)}) is required when the file has a surface.
+        """
         idx, traces, metrics, status, failed_step, messages = self._check_batch(
             indices, traces, metrics, status, failed_step, messages
         )
+        maps = self._check_maps(maps, len(idx))
         if len(idx) == 0:
             return
         order = np.argsort(idx, kind="stable")
@@ -852,6 +933,7 @@ class SweepStore:
             idx = idx[order]
             traces = {k: v[order] for k, v in traces.items()}
             metrics = {k: v[order] for k, v in metrics.items()}
+            maps = {k: v[order] for k, v in maps.items()}
             status, failed_step = status[order], failed_step[order]
             messages = [messages[i] for i in order]
         runs = _runs(idx)
@@ -860,10 +942,11 @@ class SweepStore:
                 dset = h5["traces"][name]
                 for a, b, k in runs:
                     dset[a:b] = arr[k : k + b - a]
-            for name, arr in metrics.items():
-                dset = h5["metrics"][name]
-                for a, b, k in runs:
-                    dset[a:b] = arr[k : k + b - a]
+            for group, arrays in (("metrics", metrics), ("maps", maps)):
+                for name, arr in arrays.items():
+                    dset = h5[group][name]
+                    for a, b, k in runs:
+                        dset[a:b] = arr[k : k + b - a]
             for name, arr in (("status", status), ("failed_step", failed_step)):
                 for a, b, k in runs:
                     h5[name][a:b] = arr[k : k + b - a]
@@ -954,8 +1037,50 @@ def load(path: str | os.PathLike[str]) -> pd.DataFrame:
         cols["failed_step"] = h5["failed_step"][...]
         cols["message"] = [_decode(m) for m in h5["message"][...]]
         cols["done"] = h5["done"][...].astype(bool)
+        version = int(h5.attrs.get("format_version", -1))
         frame = pd.DataFrame(cols, index=pd.RangeIndex(n, name="trajectory"))
+    missing = [m for m in schema.METRIC_NAMES if m not in frame.columns]
+    frame.attrs["format_version"] = version
+    frame.attrs["missing_metrics"] = missing
+    if version < FORMAT_VERSION:
+        warnings.warn(
+            f"{path} is in results format {version} (this mjxbite writes {FORMAT_VERSION}: "
+            f"{_FORMAT_CHANGE}): its forces were read from the 32 strongest contacts only, and it lacks "
+            f"the metrics {', '.join(missing) or 'none'}; re-run the sweep for them",
+            StoreFormatWarning,
+            stacklevel=2,
+        )
     return frame
+
+
+def load_maps(
+    path: str | os.PathLike[str], index: int | Sequence[int] | np.ndarray | None = None
+) -> dict[str, np.ndarray]:
+    """The soft head's surface (``vertices``, ``triangles``, ``vertex_area_m2``) and the per-vertex maps
+    (``schema.MAP_NAMES``: (len(index), nsurf); (nsurf,) for an int ``index``; NaN where not done)."""
+    path = os.fspath(path)
+    with _open_read(path) as h5, _guard(path):
+        if "maps" not in h5:
+            version = int(h5.attrs.get("format_version", -1))
+            why = (
+                f"it is in results format {version}, from before per-vertex maps; re-run the sweep"
+                if version < FORMAT_VERSION
+                else "its scene has no soft head (rigid tier)"
+            )
+            raise StoreError(f"{path} has no per-vertex maps: {why}")
+        n = int(h5.attrs["n_trajectories"])
+        out = {name: h5["surface"][name][...] for name in h5["surface"]}
+        sel: Any = slice(None) if index is None else index
+        if not isinstance(sel, slice | int | np.integer):
+            sel = np.asarray(sel, dtype=np.int64)
+            if sel.size and (sel.min() < 0 or sel.max() >= n):
+                raise StoreError(f"{path}: trajectory index out of range for {n} trajectories")
+        elif isinstance(sel, int | np.integer) and not 0 <= int(sel) < n:
+            raise StoreError(f"{path}: trajectory index {int(sel)} out of range for {n} trajectories")
+        for name in h5["maps"]:
+            dset = h5["maps"][name]
+            out[name] = dset[...][sel] if isinstance(sel, np.ndarray) else dset[sel]
+        return out
 
 
 def load_traces(

@@ -481,3 +481,75 @@ def test_readers_see_committed_batches_while_a_writer_runs(tmp_path):
     assert proc.returncode == 0, err
     print(f"\n{len(seen)} reads while writing, done counts {sorted(set(seen))[:5]}...")
     assert seen == sorted(seen) and _check_after_crash(path, seed, nstep, n) == n
+
+
+# ---------------------------------------------------------------------------------------------------
+# Per-vertex maps and files of an older format
+# ---------------------------------------------------------------------------------------------------
+
+SURFACE = {
+    "vertices": np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float) * 0.01,
+    "triangles": np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]),
+    "vertex_area_m2": np.full(4, 2e-5),
+}
+
+
+def _maps(idx, seed=0):
+    rng = np.random.default_rng(seed)
+    return {"vertex_impulse_n_s": rng.uniform(0, 1, (len(idx), 4))}
+
+
+def test_maps_round_trip_with_the_surface(tmp_path):
+    path = tmp_path / "m.h5"
+    with make(path, n=4, nstep=5, surface=SURFACE) as s:
+        tr, me, st, fs, msg = gen(0, np.array([2, 0]), 5)
+        maps = _maps([2, 0])
+        s.write_batch(np.array([2, 0]), tr, me, st, fs, msg, maps=maps)
+        with pytest.raises(StoreError, match="maps must be"):
+            s.write_batch(np.array([1]), *gen(0, np.array([1]), 5))
+    got = store.load_maps(path)
+    np.testing.assert_array_equal(got["triangles"], SURFACE["triangles"])
+    np.testing.assert_allclose(got["vertices"], SURFACE["vertices"])
+    np.testing.assert_allclose(got["vertex_impulse_n_s"][[2, 0]], maps["vertex_impulse_n_s"], rtol=1e-6)
+    assert np.isnan(got["vertex_impulse_n_s"][[1, 3]]).all(), "not-done rows have no map, not zeros"
+    np.testing.assert_allclose(store.load_maps(path, index=2)["vertex_impulse_n_s"], maps["vertex_impulse_n_s"][0], rtol=1e-6)
+    with pytest.raises(StoreError, match="out of range"):
+        store.load_maps(path, index=[7])
+
+
+def test_maps_are_refused_without_a_surface_and_a_bad_surface_is_named(tmp_path):
+    with make(tmp_path / "a.h5", n=2, nstep=5) as s:
+        tr, me, st, fs, msg = gen(0, np.array([0]), 5)
+        with pytest.raises(StoreError, match="no surface"):
+            s.write_batch(np.array([0]), tr, me, st, fs, msg, maps=_maps([0]))
+    with pytest.raises(StoreError, match="index its vertices"):
+        make(tmp_path / "b.h5", surface={**SURFACE, "triangles": np.array([[0, 1, 9]])})
+    with pytest.raises(StoreError, match="no per-vertex maps: its scene has no soft head"):
+        store.load_maps(tmp_path / "a.h5")
+
+
+def _as_format_1(path: Path, drop: tuple[str, ...]) -> None:
+    """Turn a fresh file into what format 1 wrote: fewer metrics, no maps, format_version 1."""
+    with h5py.File(path, "r+") as h5:
+        h5.attrs["format_version"] = 1
+        names = [m for m in store._decode(h5["metrics"].attrs["names"]) if m not in drop]
+        for m in drop:
+            del h5["metrics"][m]
+        h5["metrics"].attrs["names"] = names
+
+
+def test_a_format_1_file_loads_with_a_warning_and_is_not_resumed(tmp_path):
+    path = tmp_path / "old.h5"
+    drop = ("soft_impulse_n_s", "bone_peak_force_n")
+    with make(path, n=3, nstep=5) as s:
+        s.metric_names = tuple(m for m in s.metric_names if m not in drop)
+        tr, me, st, fs, msg = gen(0, np.array([0]), 5)
+        s.write_batch(np.array([0]), tr, {k: v for k, v in me.items() if k not in drop}, st, fs, msg)
+    _as_format_1(path, drop)
+    with pytest.warns(store.StoreFormatWarning, match="32 strongest contacts.*soft_impulse_n_s, bone_peak_force_n"):
+        frame = store.load(path)
+    assert frame.attrs["missing_metrics"] == list(drop) and bool(frame.loc[0, "done"])
+    with pytest.raises(StoreError, match="no per-vertex maps: it is in results format 1"):
+        store.load_maps(path)
+    with pytest.raises(StoreError, match="results format 1.*cannot be continued.*--force"):
+        SweepStore.open_resume(path, config_text=CONFIG)
