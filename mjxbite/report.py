@@ -29,6 +29,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
+from mjxbite.ranking import HEADLINE_METRICS as HEADLINES  # noqa: E402
+from mjxbite.ranking import TieSet, best_sets, describe  # noqa: E402
 from mjxbite.schema import PARAMETER_NAMES, Phase, Status  # noqa: E402
 
 #: Default peak-force threshold (N) for the "share above threshold" number.
@@ -106,6 +108,7 @@ class ReportSummary:
     counts_by_status: dict[str, int] = field(default_factory=dict)
     files: list[Path] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    ties: dict[str, TieSet] = field(default_factory=dict)  # headline metric -> its tied-best set
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -548,6 +551,8 @@ def write_report(
     highlight: list[dict] | None = None,
     top_n: int = 10,
     trace_index: Sequence[Any] | None = None,
+    maps: dict[str, np.ndarray] | None = None,
+    spreads: dict[str, float] | None = None,
 ) -> ReportSummary:
     """Write the sweep report into ``out_dir`` and return what it found.
 
@@ -559,6 +564,10 @@ def write_report(
     steps into seconds; ``engine``, ``nstep`` and ``config_text`` are shown when present.
     Only status-ok trajectories with a finite metric count for optima, heatmaps, rankings and the
     threshold share; the others are listed in ``unstable.csv``.
+    ``maps`` (``mjxbite.store.load_maps``: the surface and ``vertex_impulse_n_s`` with one row per frame
+    row) draws where on the face the best, worst and the paper's bites load the head. ``spreads``
+    (metric -> relative run-to-run spread) sets which bites tie with the best; without it the spread
+    measured for the file's engine is used (``mjxbite.ranking``).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -586,6 +595,21 @@ def write_report(
     best_peak = _best_dict(frame, frame.loc[ok_peak, PEAK].idxmin()) if ok_peak.any() else None
     peaks_ok = peak[ok_peak.to_numpy()]
     share = float(np.mean(peaks_ok > force_threshold_n)) if peaks_ok.size else float("nan")
+
+    # -- the best bites as sets: ties within the run-to-run spread
+    ties, tie_notes = best_sets(frame.assign(status=status), str(attrs.get("engine", "?")), spreads)
+    notes.extend(tie_notes)
+    best_set_md = out_dir / "best_set.md"
+    best_set_md.write_text(_best_set_md(frame, ties))
+    files.append(best_set_md)
+
+    # -- where on the face (per-vertex impulse maps)
+    face_fig: Path | None = None
+    if maps is not None and "vertex_impulse_n_s" in maps:
+        face_fig = out_dir / "face_map.png"
+        if not _plot_face_maps(frame, status, maps, face_fig, files):
+            face_fig = None
+            notes.append("no finished soft-head bite to draw on the face map")
 
     # -- heatmaps (paper Figs. 5 and 6)
     heatmaps: dict[str, dict[str, Path | str]] = {}
@@ -682,8 +706,10 @@ def write_report(
         counts_by_status={k: v for k, v in counts.items() if v or k in ("ok",)},
         files=files,
         notes=notes,
+        ties=ties,
     )
     ctx = {
+        "face_fig": face_fig,
         "attrs": attrs,
         "heatmaps": heatmaps,
         "trace_fig": trace_fig,
@@ -699,6 +725,101 @@ def write_report(
     hp.write_text(_index_html(summary, ctx))
     files.extend([md, hp])
     return summary
+
+
+#: Metric labels of the best-set table and the face maps.
+_BEST_SET_LABEL = {
+    "soft_impulse_n_s": "soft-tissue impulse (N s): the summed force on the soft head over time",
+    "soft_robust_peak_force_n": "robust soft-tissue peak (N): summed force, 50 ms moving mean",
+    TOTAL: "the paper's total Σf_t (N): mean per contact point, engine- and mesh-dependent",
+    PEAK: "the paper's peak max f_t (N): mean per contact point, engine- and mesh-dependent",
+}
+
+
+def _best_set_md(frame: pd.DataFrame, ties: dict[str, TieSet]) -> str:
+    out = [
+        "# The best bites, as sets",
+        "",
+        "A bite ties with the best when its value is within the metric's 95th-percentile run-to-run",
+        "spread of the best value (docs/metrics.md); a metric whose ties hold more than half of the",
+        "ranked bites is unfit for ranking.",
+        "",
+    ]
+    if not ties:
+        return "\n".join([*out, "_no status-ok bite to rank_"]) + "\n"
+    for metric, tie in ties.items():
+        out += [f"## {_BEST_SET_LABEL.get(metric, metric)}", "", describe(tie) + ".", ""]
+        rows = frame.loc[list(tie.tied[:20]), [p for p in PARAMETER_NAMES if p in frame.columns] + [metric]]
+        out += [_md_table(rows.reset_index()), ""]
+        if len(tie.tied) > 20:
+            out += [f"… and {len(tie.tied) - 20} more tied bites", ""]
+    return "\n".join(out) + "\n"
+
+
+def _face_choices(frame: pd.DataFrame, ok: np.ndarray) -> list[tuple[str, int]]:
+    """(label, row position) of the best and worst bite by soft-tissue impulse and the paper's optimum."""
+    metric = "soft_impulse_n_s" if "soft_impulse_n_s" in frame.columns else TOTAL
+    values = np.where(ok, frame[metric].to_numpy(dtype=float), np.nan)
+    if not np.isfinite(values).any():
+        return []
+    chosen = [("best", int(np.nanargmin(values))), ("worst", int(np.nanargmax(values)))]
+    paper = _match_rows(frame, PAPER_OPTIMUM)
+    if paper and ok[frame.index.get_loc(paper[0])]:
+        chosen.append(("paper optimum", int(frame.index.get_loc(paper[0]))))
+    unique: dict[int, list[str]] = {}
+    for label, row in chosen:
+        unique.setdefault(row, []).append(label)
+    return [(" = ".join(labels), row) for row, labels in unique.items()]
+
+
+def _plot_face_maps(
+    frame: pd.DataFrame, status: pd.Series, maps: dict[str, np.ndarray], path: Path, files: list[Path]
+) -> bool:
+    """Per-vertex impulse per area (kPa s) on the head surface: a front view and the mouth cut open."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    impulse = np.asarray(maps["vertex_impulse_n_s"], dtype=float)
+    ok = (status == "ok").to_numpy() & np.isfinite(impulse).all(axis=1)
+    chosen = _face_choices(frame, ok)
+    if not chosen:
+        return False
+    verts = np.asarray(maps["vertices"], dtype=float)
+    tris = np.asarray(maps["triangles"], dtype=int)
+    density = impulse / np.asarray(maps["vertex_area_m2"], dtype=float)[None, :] / 1000.0  # kPa s
+    corners = verts[tris]  # (ntri, 3, 3), mouth frame: x forward, y left, z up
+    face = (
+        (corners[..., 0] > -0.10) & (np.abs(corners[..., 1]) < 0.065) & (np.abs(corners[..., 2]) < 0.06)
+    ).all(axis=1)
+    views = (
+        ("front", 0.0, 10.0, face),
+        ("mouth, cut at the mid-plane", 90.0, 5.0, face & (corners[..., 1].max(axis=1) <= 0.005)),
+    )
+    vmax = max(float(np.nanmax(density[[r for _, r in chosen]])), 1e-9)
+    norm = matplotlib.colors.PowerNorm(0.5, vmin=0.0, vmax=vmax)
+    cmap = plt.get_cmap("YlOrRd")
+    fig = plt.figure(figsize=(4.2 * len(chosen), 7.6))
+    for col, (label, row) in enumerate(chosen):
+        face_value = density[row][tris].mean(axis=1)
+        for k, (view, azim, elev, mask) in enumerate(views):
+            ax = fig.add_subplot(2, len(chosen), 1 + col + k * len(chosen), projection="3d")
+            colours = cmap(norm(face_value[mask]))
+            colours[face_value[mask] <= 0] = (0.93, 0.93, 0.93, 1.0)  # unloaded skin in light grey
+            poly = Poly3DCollection(
+                corners[mask], facecolors=colours, linewidths=0.2, edgecolors=(0, 0, 0, 0.25)
+            )
+            ax.add_collection3d(poly)
+            lo, hi = corners[mask].reshape(-1, 3).min(axis=0), corners[mask].reshape(-1, 3).max(axis=0)
+            ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]))
+            ax.set_box_aspect(hi - lo)
+            ax.view_init(elev=elev, azim=azim)
+            ax.set_axis_off()
+            title = f"{label}\n{_params_text(frame.iloc[row])}" if k == 0 else view
+            ax.set_title(title, fontsize=8)
+    mappable = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
+    fig.colorbar(mappable, ax=fig.axes, shrink=0.6, label="impulse per area (kPa s)")
+    fig.suptitle("Where the spoon loads the face: per-vertex impulse over the bite")
+    _save(fig, path, files)
+    return True
 
 
 def _paper_rows(frame: pd.DataFrame, status: pd.Series, ranked: pd.DataFrame) -> list[dict[str, Any]]:
@@ -779,6 +900,16 @@ def _index_md(s: ReportSummary, ctx: dict[str, Any]) -> str:
     out += [f"| {k} | {v} |" for k, v in s.counts_by_status.items()]
     if ctx["paper"]:
         out += ["", "## The paper's parameter sets in this sweep", "", _md_table(pd.DataFrame(ctx["paper"]))]
+    out += [
+        "",
+        "## The best bites, as sets",
+        "",
+        "Ties within the run-to-run spread: [best_set.md](best_set.md).",
+        "",
+    ]
+    out += [f"- {describe(t)}" for t in s.ties.values()]
+    if ctx["face_fig"] is not None:
+        out += ["", "## Where on the face", "", f"![per-vertex impulse]({ctx['face_fig'].name})"]
     for key in ("entry", "exit"):
         out += ["", f"## {key.capitalize()} heatmaps", "", _HEATMAP_CAPTION[key], ""]
         for mname in ("total", "peak"):
@@ -840,6 +971,17 @@ def _index_html(s: ReportSummary, ctx: dict[str, Any]) -> str:
     ]
     if ctx["paper"]:
         out += ["<h2>The paper's parameter sets in this sweep</h2>", _html_table(pd.DataFrame(ctx["paper"]))]
+    out += [
+        "<h2>The best bites, as sets</h2>",
+        '<p>Ties within the run-to-run spread: <a href="best_set.md">best_set.md</a>.</p>',
+        "<ul>",
+    ]
+    out += [f"<li>{e(describe(t))}</li>" for t in s.ties.values()] + ["</ul>"]
+    if ctx["face_fig"] is not None:
+        out += [
+            "<h2>Where on the face</h2>",
+            f'<p><img src="{e(ctx["face_fig"].name)}" alt="per-vertex impulse"></p>',
+        ]
     for key in ("entry", "exit"):
         out += [f"<h2>{key.capitalize()} heatmaps</h2>", f"<p>{e(_HEATMAP_CAPTION[key])}</p>"]
         for mname in ("total", "peak"):
@@ -887,6 +1029,7 @@ def write_report_from_file(
     force_threshold_n: float = DEFAULT_FORCE_THRESHOLD_N,
     highlight: list[dict] | None = None,
     top_n: int = 10,
+    spreads: dict[str, float] | None = None,
 ) -> ReportSummary:
     """Read a results file with :mod:`mjxbite.store` and write its report (see :func:`write_report`).
 
@@ -914,6 +1057,10 @@ def write_report_from_file(
                 continue
             trace_index = labels
             break
+    try:
+        maps = store.load_maps(path)
+    except store.StoreError:  # a rigid-tier sweep, or a file from before per-vertex maps
+        maps = None
     return write_report(
         frame,
         traces,
@@ -923,6 +1070,8 @@ def write_report_from_file(
         highlight=highlight,
         top_n=top_n,
         trace_index=trace_index,
+        maps=maps,
+        spreads=spreads,
     )
 
 

@@ -310,3 +310,40 @@ def test_report_from_store_file(tmp_path):
     )
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / "cli" / "index.md").exists()
+
+
+def _face_maps(frame: pd.DataFrame) -> dict[str, np.ndarray]:
+    """A small closed surface around the mouth and one impulse map per bite (larger for worse bites)."""
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=2, radius=0.03)
+    n = len(sphere.vertices)
+    rng = np.random.default_rng(3)
+    weight = frame["total_force_n"].to_numpy()[:, None] / 1000.0
+    impulse = weight * rng.uniform(0, 1e-3, (len(frame), n)) * (sphere.vertices[:, 0] > 0.02)
+    return {
+        "vertices": np.asarray(sphere.vertices),
+        "triangles": np.asarray(sphere.faces),
+        "vertex_area_m2": np.full(n, sphere.area / n),
+        "vertex_impulse_n_s": impulse,
+    }
+
+
+def test_best_sets_and_face_maps(sweep, tmp_path):
+    frame, traces = sweep
+    frame = frame.assign(soft_impulse_n_s=frame["total_force_n"] / 100.0)
+    s = report.write_report(
+        frame, traces, ATTRS, tmp_path, maps=_face_maps(frame), spreads=dict.fromkeys(report.HEADLINES, 0.06)
+    )
+    tie = s.ties["soft_impulse_n_s"]
+    values = frame["soft_impulse_n_s"]
+    best = values.idxmin()
+    expected = set(frame.index[values <= values.min() + 0.06 * values])  # within 6% of either value
+    assert tie.best_label == best and set(tie.tied) == expected and len(expected) > 1
+    assert "tied with" in (tmp_path / "best_set.md").read_text()
+    assert "The best bites, as sets" in (tmp_path / "index.md").read_text()
+    assert is_png_with_content(tmp_path / "face_map.png")
+    # An engine with no measured spread: the best is still shown, and the report says its ties are not.
+    s2 = report.write_report(frame, traces, {**ATTRS, "engine": "unmeasured"}, tmp_path / "u")
+    assert any("shown without its ties" in n for n in s2.notes)
+    assert s2.ties["soft_impulse_n_s"].tied == (best,)
