@@ -7,6 +7,8 @@
 #   bash benchmarks/device_session.sh install smoke bench   # call 3: assemble, install, measure
 #   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
+#   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
+#   bash benchmarks/device_session.sh panel            # the 12-bite panel on MuJoCo Warp and C MuJoCo
 #
 # cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
 # on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
@@ -60,6 +62,21 @@ for step in "$@"; do
         --set scene.iterations=25 --out /tmp/full_factorial_cg25.h5 --force --no-progress --no-report 2>&1 \
         | tee "$OUT/full25.log" | tail -12
       python3 benchmarks/store_layout.py /tmp/full_factorial_cg25.h5 --csv "$OUT/full25_metrics.csv" | tail -1 ;;
+    grid-a|grid-b)
+      # The full grid twice on one GPU: the run-to-run spread behind mjxbite.ranking's ties.
+      run=${step#grid-}
+      /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
+        --out /tmp/ff_$run.h5 --force --no-progress --no-report 2>&1 | tee "$OUT/grid_$run.log" | tail -14
+      python3 benchmarks/store_layout.py /tmp/ff_$run.h5 --csv "$OUT/grid_$run.csv" | tail -1 ;;
+    spread)
+      python3 benchmarks/run_to_run.py /tmp/ff_a.h5 /tmp/ff_b.h5 --json "$OUT/spread.json" | tee "$OUT/spread.txt" ;;
+    panel)
+      # The twelve-bite panel on MuJoCo Warp and on C MuJoCo (the machine's cores), same head.
+      python3 -m mjxbite.sweep sweeps/panel.toml --engine warp --strict-engine --out /tmp/panel_warp.h5 \
+        --force --no-progress --no-report 2>&1 | tee "$OUT/panel_warp.log" | tail -8
+      python3 -m mjxbite.sweep sweeps/panel.toml --engine cpu --set run.workers=12 --out /tmp/panel_cpu.h5 \
+        --force --no-progress --no-report 2>&1 | tee "$OUT/panel_cpu.log" | tail -8
+      python3 benchmarks/compare_results.py /tmp/panel_cpu.h5 /tmp/panel_warp.h5 | tee "$OUT/panel_compare.txt" ;;
     equiv)
       python3 -m pytest -q -m gpu -p no:cacheprovider tests/ 2>&1 | tee "$OUT/equiv_gpu.log" | tail -15 ;;
     *)

@@ -37,6 +37,7 @@ __all__ = [
     "SurfaceMap",
     "Tissue",
     "build_surface_map",
+    "contact_tissue",
     "contact_vertex_weights",
     "reduce_step",
 ]
@@ -229,6 +230,11 @@ def contact_vertex_weights(
     best = np.argmin(gap, axis=1)
     rows = np.arange(len(point_m))
     return surface.vertex_slot[tri[rows, best]], bary[rows, best]
+
+
+def contact_tissue(contacts: StepContacts, spec: ReadoutSpec) -> np.ndarray:
+    """Each contact's :class:`Tissue` (NONE where it is not a spoon-head contact)."""
+    return _partner(contacts, spec)[0]
 
 
 def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.ndarray]:

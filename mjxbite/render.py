@@ -11,6 +11,7 @@ Library: :func:`iter_bite_frames` yields frames one at a time (a video never hol
 
     python -m mjxbite.render --alpha 90 --depth 70 --beta 90 --exit-depth 10 --phase closing --out f.png
     python -m mjxbite.render --tier arm --out bite.mp4      # needs imageio-ffmpeg
+    python -m mjxbite.render --phase exit --color-by impulse --out where.png   # per-vertex impulse so far
 
 GL backend: ``MUJOCO_GL`` when set (egl, osmesa, glfw), else the first of egl, osmesa that starts
 (probed in a subprocess, since PyOpenGL binds one platform per process). ``docs/rendering.md`` gives the
@@ -56,6 +57,9 @@ __all__ = [
     "write_video",
 ]
 
+#: What the skin's vertices can be coloured by (RenderStyle.vertex_map).
+VERTEX_MAPS: tuple[str | None, ...] = (None, "load", "impulse")
+
 #: Backends tried, in order, when ``MUJOCO_GL`` is not set (glfw needs a display, so it is never guessed).
 GL_BACKENDS: tuple[str, ...] = ("egl", "osmesa")
 _CONTEXT_MODULES = {"egl": "mujoco.egl", "osmesa": "mujoco.osmesa", "glfw": "mujoco.glfw"}
@@ -94,6 +98,12 @@ class RenderStyle:
     colorbar: bool = True  # a blue -> red strip at the right edge: 0 N (bottom) to force_scale_n (top)
     # An opaque backdrop behind the head (None: MuJoCo's black), so the transparent skin reads as skin.
     background: tuple[float, float, float] | None = (0.82, 0.84, 0.87)
+    # Colour the skin's surface vertices by what the readout gives them (docs/metrics.md): "load" (the
+    # step's per-vertex pressure, kPa) or "impulse" (impulse per area so far, kPa s), None for neither;
+    # full colour at vertex_scale (kPa or kPa s). The same rule and numbers as the HDF5 maps.
+    vertex_map: str | None = None
+    vertex_scale: float = 50.0
+    vertex_radius_m: float = 0.0025
 
     def __post_init__(self) -> None:
         if self.width < 16 or self.height < 16:
@@ -102,6 +112,10 @@ class RenderStyle:
             raise ValueError("head_alpha and skull_alpha must lie in [0, 1]")
         if self.force_scale_n <= 0:
             raise ValueError(f"force_scale_n={self.force_scale_n:g} must be > 0")
+        if self.vertex_map not in VERTEX_MAPS:
+            raise ValueError(f"vertex_map={self.vertex_map!r}: choose one of {sorted(map(str, VERTEX_MAPS))}")
+        if self.vertex_scale <= 0:
+            raise ValueError(f"vertex_scale={self.vertex_scale:g} must be > 0")
 
 
 @dataclass
@@ -231,46 +245,22 @@ def force_color(frac: np.ndarray | float) -> np.ndarray:
     return np.concatenate([rgb, np.ones(f.shape + (1,))], axis=-1)
 
 
-def _spoon_geoms(model: mujoco.MjModel) -> np.ndarray:
+def contact_forces(scene: Scene, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+    """(positions (K, 3), normal forces (K,)) of the spoon-head contacts, as the readout counts them."""
+    from mjxbite.engines.base import mjdata_contacts
+    from mjxbite.readout import Tissue, contact_tissue
 
-    try:
-        spoon = model.body("spoon").id
-    except KeyError:
-        return np.zeros(0, dtype=np.int64)
-    return np.flatnonzero(model.geom_bodyid == spoon)
+    contacts = mjdata_contacts(scene.model, data)
+    head = contact_tissue(contacts, scene.readout) != int(Tissue.NONE)
+    return contacts.pos_m[head], np.abs(contacts.normal_n[head])
 
 
-def contact_forces(model: mujoco.MjModel, data: mujoco.MjData, spoon_geoms: np.ndarray) -> tuple:
-    """(positions (K, 3), normal forces (K,)) of the spoon's active contacts (all contacts if no spoon)."""
+def _spheres(scn: mujoco.MjvScene, pos: np.ndarray, radii: np.ndarray, colors: np.ndarray) -> int:
     import mujoco
 
-    pos, force = [], []
-    f6 = np.zeros(6)
-    spoon = set(int(g) for g in spoon_geoms)
-    for i in range(data.ncon):
-        c = data.contact[i]
-        if spoon and int(c.geom[0]) not in spoon and int(c.geom[1]) not in spoon:
-            continue
-        if c.efc_address < 0:  # excluded or inactive (outside the margin)
-            continue
-        mujoco.mj_contactForce(model, data, i, f6)
-        pos.append(np.array(c.pos))
-        force.append(abs(f6[0]))
-    if not pos:
-        return np.zeros((0, 3)), np.zeros(0)
-    return np.array(pos), np.array(force)
-
-
-def _add_contact_spheres(scn: mujoco.MjvScene, pos: np.ndarray, force: np.ndarray, style: RenderStyle) -> int:
-    import mujoco
-
-    keep = force >= style.min_force_n
-    frac = np.clip(force[keep] / style.force_scale_n, 0.0, 1.0)
-    radii = style.sphere_min_radius_m + (style.sphere_max_radius_m - style.sphere_min_radius_m) * frac
-    colors = force_color(frac)
     eye = np.eye(3).ravel()
     added = 0
-    for p, r, rgba in zip(pos[keep], radii, colors, strict=True):
+    for p, r, rgba in zip(pos, radii, colors, strict=True):
         if scn.ngeom >= scn.maxgeom:
             break
         mujoco.mjv_initGeom(
@@ -284,6 +274,22 @@ def _add_contact_spheres(scn: mujoco.MjvScene, pos: np.ndarray, force: np.ndarra
         scn.ngeom += 1
         added += 1
     return added
+
+
+def _add_vertex_spheres(scn: mujoco.MjvScene, scene: Scene, data, value: np.ndarray, style: RenderStyle) -> int:
+    """A sphere on every surface vertex with a nonzero ``value`` (per area), coloured by it."""
+    surface = scene.readout.surface
+    keep = value > 0
+    pos = data.flexvert_xpos[surface.surface_vertices[keep]]
+    frac = np.clip(value[keep] / style.vertex_scale, 0.0, 1.0)
+    return _spheres(scn, pos, np.full(len(pos), style.vertex_radius_m), force_color(frac))
+
+
+def _add_contact_spheres(scn: mujoco.MjvScene, pos: np.ndarray, force: np.ndarray, style: RenderStyle) -> int:
+    keep = force >= style.min_force_n
+    frac = np.clip(force[keep] / style.force_scale_n, 0.0, 1.0)
+    radii = style.sphere_min_radius_m + (style.sphere_max_radius_m - style.sphere_min_radius_m) * frac
+    return _spheres(scn, pos[keep], radii, force_color(frac))
 
 
 def _add_backdrop(scn: mujoco.MjvScene, cam: mujoco.MjvCamera, rgb: tuple[float, float, float]) -> None:
@@ -421,14 +427,13 @@ def _prepare(
     return scene, plan
 
 
-def _style_model(model: mujoco.MjModel, style: RenderStyle) -> mujoco.MjModel:
+def _style_model(model: mujoco.MjModel, style: RenderStyle, spoon_geoms: np.ndarray) -> mujoco.MjModel:
 
     model = copy.copy(model)  # the simulated model keeps its colours
     if model.nflex:
         model.flex_rgba[:, 3] = style.head_alpha
-    spoon = _spoon_geoms(model)
     skullish = np.ones(model.ngeom, dtype=bool)
-    skullish[spoon] = False
+    skullish[spoon_geoms] = False
     model.geom_rgba[skullish, 3] = np.minimum(model.geom_rgba[skullish, 3], style.skull_alpha)
     model.vis.headlight.ambient[:] = 0.45
     model.vis.headlight.diffuse[:] = 0.65
@@ -481,8 +486,11 @@ def iter_bite_frames(
     model = scene.model
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    view_model = _style_model(model, style)
-    spoon = _spoon_geoms(model)
+    view_model = _style_model(model, style, scene.readout.spoon_geoms)
+    surface = scene.readout.surface
+    if style.vertex_map is not None and surface is None:
+        raise ValueError(f"vertex_map {style.vertex_map!r} needs a soft head; tier {scene.tier!r} has none")
+    impulse = np.zeros(surface.nsurf) if surface is not None else None
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
     cam.lookat[:] = style.lookat
@@ -500,13 +508,21 @@ def iter_bite_frames(
         for t in range(last + 1):
             apply_inputs(scene, data, controls, 0, t)
             mujoco.mj_step(model, data)
+            if style.vertex_map is not None:
+                from mjxbite.engines.base import reduce_mjdata
+
+                load = reduce_mjdata(scene, data)[1] / surface.vertex_area_m2 / 1000.0  # kPa
+                impulse += load * plan.dt
             if t not in wanted:
                 continue
             renderer.update_scene(data, camera=cam, scene_option=opt)
             if style.background is not None:
                 _add_backdrop(renderer.scene, cam, style.background)
-            pos, force = contact_forces(model, data, spoon)
+            pos, force = contact_forces(scene, data)
             added = _add_contact_spheres(renderer.scene, pos, force, style) if style.contacts else 0
+            if style.vertex_map is not None:
+                shown = load if style.vertex_map == "load" else impulse
+                _add_vertex_spheres(renderer.scene, scene, data, shown, style)
             frame = renderer.render()
             if style.colorbar and style.contacts:
                 frame = _paint_colorbar(frame)
@@ -597,6 +613,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--tendons", action="store_true", help="draw the skinning tendons")
     p.add_argument("--head-alpha", type=float, default=RenderStyle.head_alpha, help="skin opacity, 0..1")
     p.add_argument("--force-scale", type=float, default=RenderStyle.force_scale_n, help="N at full sphere")
+    p.add_argument(
+        "--color-by",
+        choices=("load", "impulse"),
+        help="colour the skin's vertices by the step's pressure (kPa) or the impulse per area so far (kPa s)",
+    )
+    p.add_argument(
+        "--vertex-scale", type=float, default=RenderStyle.vertex_scale, help="kPa (or kPa s) at full colour"
+    )
     p.add_argument("--azimuth", type=float, default=RenderStyle.azimuth, help="camera azimuth, deg")
     p.add_argument("--elevation", type=float, default=RenderStyle.elevation, help="camera elevation, deg")
     p.add_argument("--distance", type=float, default=RenderStyle.distance, help="camera distance, m")
@@ -626,6 +650,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             tendons=args.tendons,
             head_alpha=args.head_alpha,
             force_scale_n=args.force_scale,
+            vertex_map=args.color_by,
+            vertex_scale=args.vertex_scale,
+            contacts=args.color_by is None,  # one kind of sphere at a time
             azimuth=args.azimuth,
             elevation=args.elevation,
             distance=args.distance,

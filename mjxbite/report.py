@@ -29,7 +29,6 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
-from mjxbite.ranking import HEADLINE_METRICS as HEADLINES  # noqa: E402
 from mjxbite.ranking import TieSet, best_sets, describe  # noqa: E402
 from mjxbite.schema import PARAMETER_NAMES, Phase, Status  # noqa: E402
 

@@ -7,7 +7,7 @@ and the force trace as the normalised error of its cumulative impulse curve,
 time shifts that no user-facing number depends on; the cumulative curve is not.
 
 Two force signals are compared:
-- the *summed* normal force, f_t * min(count, K) (the physics: what the head feels);
+- the *summed* normal force over every spoon-head contact (the physics: what the head feels);
 - the paper's f_t, the *mean* normal force per contact. It also depends on how many contact points the
   collider emits for the same touch, and that differs between engines (C MuJoCo: two points for a
   capsule lying on a box where MJX gives one; many more small flex contacts than MuJoCo Warp), so its

@@ -124,3 +124,18 @@ def test_cli_exits_2_with_one_line_without_gl(monkeypatch, tmp_path, capsys) -> 
 def test_cli_rejects_other_extensions(tmp_path, capsys) -> None:
     assert render.main(["--out", str(tmp_path / "x.gif")]) == 2
     assert ".mp4 or .png" in capsys.readouterr().err
+
+
+def test_skin_coloured_by_per_vertex_impulse(backend: str) -> None:
+    plan = plan_batch([OPTIMUM], SHORT, DT)
+    closing = int(frame_steps(plan, phase="closing", phase_fraction=0.9)[0])
+    style = RenderStyle(width=320, height=240, contacts=False, vertex_map="impulse", vertex_scale=5.0)
+    frames = render_bite(OPTIMUM, timing=SHORT, dt=DT, times_s=[DT, closing * DT], style=style)
+    plain = render_bite(
+        OPTIMUM, timing=SHORT, dt=DT, times_s=[closing * DT], style=RenderStyle(width=320, height=240, contacts=False)
+    )
+    assert frames.n_contact_geoms.tolist() == [0, 0]  # no contact spheres: the vertices carry the colour
+    # In contact, the coloured vertices change the frame against the same frame without them.
+    assert np.abs(frames.frames[1].astype(int) - plain.frames[0].astype(int)).max() > 100
+    with pytest.raises(ValueError, match="vertex_map"):
+        RenderStyle(vertex_map="pressure")
