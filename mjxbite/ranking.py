@@ -42,9 +42,30 @@ HEADLINE_METRICS: tuple[str, ...] = (
 UNFIT_SHARE = 0.5
 
 #: Relative 95th-percentile run-to-run spread per engine and metric (|a - b| / mean(a, b) over the
-#: trajectories of two runs of one sweep). C MuJoCo and MJX on the CPU are deterministic. MuJoCo Warp:
-#: the 600-bite grid run twice on one H100 (docs/metrics.md).
-MEASURED_SPREAD: dict[str, dict[str, float]] = {}
+#: trajectories of two runs of one sweep). C MuJoCo is deterministic (``spread_for`` gives 0). MuJoCo
+#: Warp: sweeps/full_factorial.toml run twice on one H100, 600 bites each, 2026-12-16
+#: (benchmarks/results/run_to_run_warp_h100.json, docs/metrics.md).
+MEASURED_SPREAD: dict[str, dict[str, float]] = {
+    "warp": {
+        "soft_impulse_n_s": 0.00508,
+        "soft_robust_peak_force_n": 0.0158,
+        "soft_peak_force_n": 0.0733,
+        "total_force_n": 0.0109,
+        "peak_force_n": 0.0696,
+        "impulse_n_s": 0.0109,
+        "summed_impulse_n_s": 0.00508,
+        "peak_summed_force_n": 0.0713,
+        "entry_soft_impulse_n_s": 0.00603,
+        "closing_soft_impulse_n_s": 0.00735,
+        "exit_soft_impulse_n_s": 0.00752,
+        "bone_peak_force_n": 0.00695,
+        "bone_impulse_n_s": 0.00102,
+        "peak_vertex_load_n": 0.233,
+        "peak_pressure_kpa": 0.264,
+        "max_loaded_area_mm2": 0.0619,
+        "lip_force_share": 0.0119,
+    },
+}
 
 
 @dataclass(frozen=True)
