@@ -13,6 +13,7 @@ import pandas as pd
 import pytest
 
 from mjxbite import report
+from mjxbite.ranking import HEADLINE_METRICS
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, TRACE_FIELDS, Phase
 
 ALPHAS = [80.0, 90.0, 100.0, 110.0]
@@ -333,7 +334,7 @@ def test_best_sets_and_face_maps(sweep, tmp_path):
     frame, traces = sweep
     frame = frame.assign(soft_impulse_n_s=frame["total_force_n"] / 100.0)
     s = report.write_report(
-        frame, traces, ATTRS, tmp_path, maps=_face_maps(frame), spreads=dict.fromkeys(report.HEADLINES, 0.06)
+        frame, traces, ATTRS, tmp_path, maps=_face_maps(frame), spreads=dict.fromkeys(HEADLINE_METRICS, 0.06)
     )
     tie = s.ties["soft_impulse_n_s"]
     values = frame["soft_impulse_n_s"]
