@@ -5,7 +5,10 @@
 #
 #   bash benchmarks/panel_heads.sh HEAD_DIR [HEAD_DIR ...]   # sweep options via $PANEL_SET, limit $PANEL_TIMEOUT_S
 #
-# docs/convergence.md is built from these tables (mesh resolution and build-to-build spread).
+# docs/convergence.md is built from these tables (mesh resolution and build-to-build spread). A head
+# of another size needs MuJoCo Warp kernels of its own: compile them first (../shared/tools/
+# warp_aot_compile.py on each head's scene) or give a fresh machine one head at a time; seven heads
+# compiling side by side on a fresh H100 did not finish in 380 s (2026-12-16).
 set -u
 OUT=${OUT:-/tmp/out}
 mkdir -p "$OUT"
@@ -36,5 +39,8 @@ for head in sys.argv[2:]:
 pd.concat(frames).to_csv(sys.argv[1])
 print(pd.concat(frames).groupby("head")[["soft_impulse_n_s", "soft_robust_peak_force_n", "total_force_n"]].sum())
 PY
-for head in "$@"; do name=$(basename "$head"); echo "== $name"; grep -E "ran |unstable|error" "/tmp/panel_$name.log"; done \
-  | tee "$OUT/panel_heads.log"
+for head in "$@"; do
+  name=$(basename "$head")
+  echo "== $name"
+  grep -E "kernel modules|ran |unstable|error" "/tmp/panel_$name.log" || tail -3 "/tmp/panel_$name.log"
+done | tee "$OUT/panel_heads.log"
