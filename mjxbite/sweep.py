@@ -277,6 +277,34 @@ def provenance(
     return prov
 
 
+def _check_same_scene(out: Path, attrs: dict[str, Any], scene: Any) -> None:
+    """Refuse to resume ``out`` with a scene or versions other than those it was written with.
+
+    The config names a head folder by its path, and fTetWild builds differ: a head rebuilt into the same
+    folder would otherwise put bites of two heads into one file.
+    """
+    from mjxbite import store as store_mod
+
+    now = {
+        "scene_xml_sha256": hashlib.sha256((scene.xml or "").encode()).hexdigest(),
+        "mjxbite_version": __version__,
+        **{k: v for k, v in _versions().items() if k in ("mujoco_version", "mujoco_warp_version")},
+    }
+    what = {
+        "scene_xml_sha256": "compiled scene (head, skull, spoon, options)",
+        "mjxbite_version": "mjxbite version",
+        "mujoco_version": "MuJoCo version",
+        "mujoco_warp_version": "MuJoCo Warp version",
+    }
+    for key, value in now.items():
+        stored = attrs.get(key)
+        if stored is not None and str(stored) != value:
+            raise store_mod.StoreError(
+                f"{out} was written with a different {what[key]} ({key} {str(stored)[:16]}, now {value[:16]}): "
+                "resuming would mix the two in one file; pass --force to start it again or choose another --out"
+            )
+
+
 # ---------------------------------------------------------------------------------------------------
 # The runner
 # ---------------------------------------------------------------------------------------------------
@@ -514,6 +542,7 @@ def run_sweep(
                     f"{out} holds {writer.n} trajectories x {writer.nstep} steps, but this config plans "
                     f"{len(points)} x {nstep}; pass --force to overwrite it or choose another --out"
                 )
+            _check_same_scene(out, attrs, scene)
             stored = str(attrs.get("engine", eng.name))
             if stored != eng.name:
                 raise store_mod.StoreError(

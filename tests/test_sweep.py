@@ -276,3 +276,32 @@ def test_ray_missing_says_how_to_install(monkeypatch, tiny_cfg, tmp_path, capsys
     assert main([str(tiny_cfg), "--out", str(tmp_path / "x.h5"), "--ray", "local", "--no-progress"]) == 2
     assert 'pip install -e ".[distributed]"' in _error_line(capsys)
     assert not (tmp_path / "x.h5").exists()
+
+
+def test_resume_refuses_a_head_rebuilt_into_the_same_folder(tmp_path):
+    """The config names the head folder by path: a rebuild there must not be mixed into the file."""
+    import shutil
+
+    from mjxbite.engines.cpu import CpuEngine
+    from mjxbite.head.build import SHIPPED_DEFAULT_DIR
+    from mjxbite.scene import scene_from_config
+    from mjxbite.sweep import _max_depth, provenance, sweep_nstep
+
+    head = tmp_path / "head"
+    shutil.copytree(SHIPPED_DEFAULT_DIR, head)
+    text = tiny_text(points=POINTS[:2]).replace("[head]\nvertices = 342\n", f'[head]\nsource = "{head}"\n')
+    cfg = parse_config(text, source="tiny.toml")
+    scene = scene_from_config(cfg)
+    points = cfg.points()
+    nstep = sweep_nstep(cfg, points, _max_depth(scene))
+    out = tmp_path / "r.h5"
+    prov = provenance(cfg, scene, CpuEngine(), "test", nstep)
+    config_text = config_to_toml(cfg)
+    store.SweepStore.create(
+        out, params=points, nstep=nstep, dt=cfg.scene.timestep_s, config_text=config_text, provenance=prov
+    ).close()
+    xml = (head / "head.xml").read_text()
+    (head / "head.xml").write_text(xml.replace('mass="0.0136612"', 'mass="0.0136613"', 1))  # "rebuilt"
+    with pytest.raises(store.StoreError, match="written with a different compiled scene"):
+        run_sweep(cfg, out, resume=True, report_dir=None, progress=False, verbose=False)
+    assert store.load(out)["done"].sum() == 0  # nothing written
