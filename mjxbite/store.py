@@ -78,7 +78,10 @@ _JHEAD_LEN = _JHEAD.size + 4  # + crc32
 _JREC = struct.Struct("<QII")  # offset, length, crc32(offset, length, data)
 _LOCK_TIMEOUT_S = 120.0
 _TRACE_CHUNK_BYTES = 1 << 20
-_LIBVER = ("v108", "latest")  # 1.8 format: attributes larger than 64 KiB (config text, model XML)
+_LIBVER = ("v108", "latest")
+#: Every numeric dataset carries HDF5's per-chunk Fletcher-32 checksum, verified on every read.
+_CHECKSUM = {"fletcher32": True}
+_ROW_CHUNK = 4096  # 1.8 format: attributes larger than 64 KiB (config text, model XML)
 
 
 #: What changed with the current format, for the messages about older files.
@@ -355,6 +358,41 @@ def _guard(path: str):
     return ctx()
 
 
+def _read(path: str, dset: h5py.Dataset, sel: Any = ()) -> np.ndarray:
+    """``dset[sel]``; a chunk failing its checksum is a StoreError naming the dataset and its rows."""
+    try:
+        return dset[sel]
+    except OSError as exc:
+        if "filter" not in str(exc):
+            raise
+        bad = []
+        for k in range(dset.id.get_num_chunks()):
+            start = dset.id.get_chunk_info(k).chunk_offset
+            block = tuple(slice(o, o + c) for o, c in zip(start, dset.chunks, strict=True))
+            try:
+                dset[block]
+            except OSError:
+                bad.append(f"{start[0]}-{min(start[0] + dset.chunks[0], dset.shape[0]) - 1}")
+        raise StoreError(
+            f"{path}: {dset.name} fails its checksum in rows {', '.join(bad) or '?'}: the file is corrupt "
+            "(a changed byte); restore a copy, or run the sweep again with --force"
+        ) from None
+
+
+def _check_digests(path: str, attrs: Mapping[str, Any]) -> None:
+    """The config text and scene XML against the sha256 stored beside them."""
+    for text_key, sha_key in (("config_text", "config_sha256"), ("scene_xml", "scene_xml_sha256")):
+        if (
+            text_key in attrs
+            and sha_key in attrs
+            and hashlib.sha256(str(attrs[text_key]).encode()).hexdigest() != attrs[sha_key]
+        ):
+            raise StoreError(
+                f"{path}: the stored {text_key} does not match its {sha_key}: the file is corrupt; "
+                "restore a copy, or run the sweep again with --force"
+            )
+
+
 def _decode(value: Any) -> Any:
     if isinstance(value, bytes):
         return value.decode("utf-8", "replace")
@@ -539,16 +577,22 @@ class SweepStore:
                 for key, value in own.items():
                     h5.attrs[key] = value
                 n = len(params)
-                d = h5.create_dataset("params", data=params)
+                rows = (min(n, _ROW_CHUNK),)
+                d = h5.create_dataset("params", data=params, chunks=(rows[0], params.shape[1]), **_CHECKSUM)
                 d.attrs["names"] = list(schema.PARAMETER_NAMES)
                 g = h5.create_group("metrics")
                 g.attrs["names"] = list(metrics) if metrics else np.array([], dtype=h5py.string_dtype())
                 for name in metrics:
-                    g.create_dataset(name, shape=(n,), dtype="f8", fillvalue=np.nan)
-                h5.create_dataset("status", shape=(n,), dtype="i1", fillvalue=int(schema.Status.PENDING))
-                h5.create_dataset("failed_step", shape=(n,), dtype="i8", fillvalue=-1)
-                h5.create_dataset("message", shape=(n,), dtype=h5py.string_dtype())
-                h5.create_dataset("done", shape=(n,), dtype="u1", fillvalue=0)
+                    g.create_dataset(name, shape=(n,), dtype="f8", fillvalue=np.nan, chunks=rows, **_CHECKSUM)
+                pending = int(schema.Status.PENDING)
+                h5.create_dataset(
+                    "status", shape=(n,), dtype="i1", fillvalue=pending, chunks=rows, **_CHECKSUM
+                )
+                h5.create_dataset(
+                    "failed_step", shape=(n,), dtype="i8", fillvalue=-1, chunks=rows, **_CHECKSUM
+                )
+                h5.create_dataset("message", shape=(n,), dtype=h5py.string_dtype())  # HDF5 cannot filter text
+                h5.create_dataset("done", shape=(n,), dtype="u1", fillvalue=0, chunks=rows, **_CHECKSUM)
                 t = h5.create_group("traces")
                 t.attrs["names"] = list(fields) if fields else np.array([], dtype=h5py.string_dtype())
                 for name, (shape, dtype) in fields.items():
@@ -563,16 +607,22 @@ class SweepStore:
                         compression_opts=1,
                         shuffle=True,
                         fillvalue=_fill_value(dtype),
+                        **_CHECKSUM,
                     )
                 if surf is not None:
                     sg = h5.create_group("surface")
                     for name, arr in surf.items():
-                        sg.create_dataset(name, data=arr)
+                        sg.create_dataset(name, data=arr, chunks=arr.shape, **_CHECKSUM)
                     mg = h5.create_group("maps")
                     nsurf = len(surf["vertices"])
                     for name in schema.MAP_NAMES:
                         mg.create_dataset(
-                            name, shape=(n, nsurf), dtype="f4", chunks=(1, nsurf), fillvalue=np.nan
+                            name,
+                            shape=(n, nsurf),
+                            dtype="f4",
+                            chunks=(1, nsurf),
+                            fillvalue=np.nan,
+                            **_CHECKSUM,
                         )
             if durable:
                 with open(tmp, "rb+") as fh:
@@ -616,6 +666,7 @@ class SweepStore:
         try:
             with _open_read(path) as h5, _guard(path):  # validates the committed state, changes nothing
                 attrs = {k: _decode(v) for k, v in h5.attrs.items()}
+                _check_digests(path, attrs)
                 version = int(attrs.get("format_version", -1))
                 if version < FORMAT_VERSION:
                     raise StoreError(
@@ -639,7 +690,7 @@ class SweepStore:
                     for name in _decode(h5["traces"].attrs["names"])
                 }
                 store.nsurf = int(h5["surface"]["vertices"].shape[0]) if "surface" in h5 else 0
-                store._done = h5["done"][...].astype(bool)
+                store._done = _read(path, h5["done"]).astype(bool)
                 if store._done.shape != (store.n,):
                     raise _unreadable(path, "the done flags do not match n_trajectories")
             store._attach(recover=True)
@@ -1026,17 +1077,17 @@ def load(path: str | os.PathLike[str]) -> pd.DataFrame:
     path = os.fspath(path)
     with _open_read(path) as h5, _guard(path):
         n = int(h5.attrs["n_trajectories"])
-        params = h5["params"][...]
+        params = _read(path, h5["params"])
         names = _decode(h5["params"].attrs["names"])
         cols: dict[str, Any] = {name: params[:, j] for j, name in enumerate(names)}
         for name in _decode(h5["metrics"].attrs["names"]):
-            cols[name] = h5["metrics"][name][...]
-        codes = h5["status"][...]
+            cols[name] = _read(path, h5["metrics"][name])
+        codes = _read(path, h5["status"])
         labels = {int(s): s.name.lower() for s in schema.Status}
         cols["status"] = [labels.get(int(c), f"unknown({int(c)})") for c in codes]
-        cols["failed_step"] = h5["failed_step"][...]
+        cols["failed_step"] = _read(path, h5["failed_step"])
         cols["message"] = [_decode(m) for m in h5["message"][...]]
-        cols["done"] = h5["done"][...].astype(bool)
+        cols["done"] = _read(path, h5["done"]).astype(bool)
         version = int(h5.attrs.get("format_version", -1))
         frame = pd.DataFrame(cols, index=pd.RangeIndex(n, name="trajectory"))
     missing = [m for m in schema.METRIC_NAMES if m not in frame.columns]
@@ -1045,8 +1096,9 @@ def load(path: str | os.PathLike[str]) -> pd.DataFrame:
     if version < FORMAT_VERSION:
         warnings.warn(
             f"{path} is in results format {version} (this mjxbite writes {FORMAT_VERSION}: "
-            f"{_FORMAT_CHANGE}): its forces were read from the 32 strongest contacts only, and it lacks "
-            f"the metrics {', '.join(missing) or 'none'}; re-run the sweep for them",
+            f"{_FORMAT_CHANGE}): its forces were read from the 32 strongest contacts only, it carries no "
+            f"checksums (it cannot be verified), and it lacks the metrics {', '.join(missing) or 'none'}; "
+            "re-run the sweep for them",
             StoreFormatWarning,
             stacklevel=2,
         )
@@ -1069,7 +1121,7 @@ def load_maps(
             )
             raise StoreError(f"{path} has no per-vertex maps: {why}")
         n = int(h5.attrs["n_trajectories"])
-        out = {name: h5["surface"][name][...] for name in h5["surface"]}
+        out = {name: _read(path, h5["surface"][name]) for name in h5["surface"]}
         sel: Any = slice(None) if index is None else index
         if not isinstance(sel, slice | int | np.integer):
             sel = np.asarray(sel, dtype=np.int64)
@@ -1079,7 +1131,7 @@ def load_maps(
             raise StoreError(f"{path}: trajectory index {int(sel)} out of range for {n} trajectories")
         for name in h5["maps"]:
             dset = h5["maps"][name]
-            out[name] = dset[...][sel] if isinstance(sel, np.ndarray) else dset[sel]
+            out[name] = _read(path, dset)[sel] if isinstance(sel, np.ndarray) else _read(path, dset, sel)
         return out
 
 
@@ -1107,14 +1159,14 @@ def load_traces(
         if index is None or isinstance(index, slice):
             sel = slice(None) if index is None else index
             for f in fields:
-                out[f] = h5["traces"][f][sel]
+                out[f] = _read(path, h5["traces"][f], sel)
             return out
         if isinstance(index, int | np.integer):
             i = int(index)
             if not -n <= i < n:
                 raise StoreError(f"{path}: trajectory index {i} out of range for {n} trajectories")
             for f in fields:
-                out[f] = h5["traces"][f][i % n]
+                out[f] = _read(path, h5["traces"][f], i % n)
             return out
         idx = np.asarray(index)
         if idx.ndim != 1 or (idx.size and idx.dtype.kind not in "iu"):
@@ -1129,7 +1181,7 @@ def load_traces(
             block = np.empty((len(uniq), *dset.shape[1:]), dtype=dset.dtype)
             pos = 0
             for a, b, k in _runs(uniq):
-                block[k : k + b - a] = dset[a:b]
+                block[k : k + b - a] = _read(path, dset, slice(a, b))
                 pos += b - a
             out[f] = block[inverse]
         return out
@@ -1140,4 +1192,6 @@ def load_attrs(path: str | os.PathLike[str]) -> dict[str, Any]:
     n_trajectories, format_version, start_time/end_time, n_done, finalized."""
     path = os.fspath(path)
     with _open_read(path) as h5, _guard(path):
-        return {key: _decode(value) for key, value in h5.attrs.items()}
+        attrs = {key: _decode(value) for key, value in h5.attrs.items()}
+    _check_digests(path, attrs)
+    return attrs

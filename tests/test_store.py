@@ -553,3 +553,39 @@ def test_a_format_1_file_loads_with_a_warning_and_is_not_resumed(tmp_path):
         store.load_maps(path)
     with pytest.raises(StoreError, match="results format 1.*cannot be continued.*--force"):
         SweepStore.open_resume(path, config_text=CONFIG)
+
+
+def _flip(path: Path, offset: int) -> None:
+    with open(path, "r+b") as fh:
+        fh.seek(offset)
+        byte = fh.read(1)
+        fh.seek(offset)
+        fh.write(bytes([byte[0] ^ 0xFF]))
+
+
+def test_a_flipped_byte_in_a_result_is_an_error_naming_the_dataset_and_rows(tmp_path):
+    path = tmp_path / "c.h5"
+    with make(path, n=10, nstep=5) as s:
+        write(s, range(10))
+    with h5py.File(path, "r") as h5:
+        offset = h5["metrics"]["total_force_n"].id.get_chunk_info(0).byte_offset
+    _flip(path, offset + 8 * 3 + 2)  # one byte of row 3's value
+    with pytest.raises(StoreError, match=r"/metrics/total_force_n fails its checksum in rows 0-9"):
+        store.load(path)
+    # The traces of the same rows are intact and still read.
+    assert store.load_traces(path, fields=["force_mean_n"], index=3)["force_mean_n"].shape == (5,)
+
+
+def test_a_corrupted_scene_attribute_is_caught(tmp_path):
+    path = tmp_path / "a.h5"
+    import hashlib
+
+    prov = {**PROV, "scene_xml": "<mujoco/>", "scene_xml_sha256": hashlib.sha256(b"<mujoco/>").hexdigest()}
+    SweepStore.create(path, params=np.zeros((1, 4)), nstep=3, dt=0.01, config_text=CONFIG, provenance=prov).close()
+    assert store.load_attrs(path)["scene_xml"] == "<mujoco/>"
+    with h5py.File(path, "r+") as h5:
+        h5.attrs["scene_xml"] = "<mujoco model='x'/>"
+    with pytest.raises(StoreError, match="scene_xml does not match its scene_xml_sha256"):
+        store.load_attrs(path)
+    with pytest.raises(StoreError, match="scene_xml does not match"):
+        SweepStore.open_resume(path, config_text=CONFIG)
