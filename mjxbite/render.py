@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from mjxbite.cliargs import finite_float
 from mjxbite.schema import Phase
 
 if TYPE_CHECKING:
@@ -276,7 +277,9 @@ def _spheres(scn: mujoco.MjvScene, pos: np.ndarray, radii: np.ndarray, colors: n
     return added
 
 
-def _add_vertex_spheres(scn: mujoco.MjvScene, scene: Scene, data, value: np.ndarray, style: RenderStyle) -> int:
+def _add_vertex_spheres(
+    scn: mujoco.MjvScene, scene: Scene, data, value: np.ndarray, style: RenderStyle
+) -> int:
     """A sphere on every surface vertex with a nonzero ``value`` (per area), coloured by it."""
     surface = scene.readout.surface
     keep = value > 0
@@ -593,37 +596,48 @@ def _parser() -> argparse.ArgumentParser:
         prog="python -m mjxbite.render",
         description="Simulate one bite transfer with C MuJoCo and render it offscreen (.mp4 or .png).",
     )
-    p.add_argument("--alpha", type=float, default=90.0, help="entry angle, deg (default 90)")
-    p.add_argument("--depth", type=float, default=70.0, help="insertion depth, mm (default 70)")
-    p.add_argument("--beta", type=float, default=90.0, help="exit angle, deg (default 90)")
-    p.add_argument("--exit-depth", type=float, default=10.0, help="exit depth, mm (default 10)")
+    p.add_argument("--alpha", type=finite_float, default=90.0, help="entry angle, deg (default 90)")
+    p.add_argument("--depth", type=finite_float, default=70.0, help="insertion depth, mm (default 70)")
+    p.add_argument("--beta", type=finite_float, default=90.0, help="exit angle, deg (default 90)")
+    p.add_argument("--exit-depth", type=finite_float, default=10.0, help="exit depth, mm (default 10)")
     p.add_argument("--tier", choices=("mocap", "arm", "rigid"), help="scene tier (default: the config's)")
     p.add_argument("--config", help="sweep config TOML (head, scene, timing); default: the built-in default")
-    p.add_argument("--dt", type=float, help="timestep, s (default: the config's)")
+    p.add_argument("--dt", type=finite_float, help="timestep, s (default: the config's)")
     when = p.add_mutually_exclusive_group()
-    when.add_argument("--time", type=float, help="for .png: time of the frame, s")
+    when.add_argument("--time", type=finite_float, help="for .png: time of the frame, s")
     when.add_argument(
         "--phase", help="for .png: draw the middle of this phase (settle|entry|closing|bite|exit)"
     )
-    p.add_argument("--phase-fraction", type=float, default=0.5, help="where in --phase, 0..1 (default 0.5)")
+    p.add_argument(
+        "--phase-fraction", type=finite_float, default=0.5, help="where in --phase, 0..1 (default 0.5)"
+    )
     p.add_argument("--out", required=True, help="output .mp4 (whole bite) or .png (one frame)")
     p.add_argument("--width", type=int, default=960)
     p.add_argument("--height", type=int, default=720)
-    p.add_argument("--fps", type=float, default=30.0)
+    p.add_argument("--fps", type=finite_float, default=30.0)
     p.add_argument("--tendons", action="store_true", help="draw the skinning tendons")
-    p.add_argument("--head-alpha", type=float, default=RenderStyle.head_alpha, help="skin opacity, 0..1")
-    p.add_argument("--force-scale", type=float, default=RenderStyle.force_scale_n, help="N at full sphere")
+    p.add_argument(
+        "--head-alpha", type=finite_float, default=RenderStyle.head_alpha, help="skin opacity, 0..1"
+    )
+    p.add_argument(
+        "--force-scale", type=finite_float, default=RenderStyle.force_scale_n, help="N at full sphere"
+    )
     p.add_argument(
         "--color-by",
         choices=("load", "impulse"),
         help="colour the skin's vertices by the step's pressure (kPa) or the impulse per area so far (kPa s)",
     )
     p.add_argument(
-        "--vertex-scale", type=float, default=RenderStyle.vertex_scale, help="kPa (or kPa s) at full colour"
+        "--vertex-scale",
+        type=finite_float,
+        default=RenderStyle.vertex_scale,
+        help="kPa (or kPa s) at full colour",
     )
-    p.add_argument("--azimuth", type=float, default=RenderStyle.azimuth, help="camera azimuth, deg")
-    p.add_argument("--elevation", type=float, default=RenderStyle.elevation, help="camera elevation, deg")
-    p.add_argument("--distance", type=float, default=RenderStyle.distance, help="camera distance, m")
+    p.add_argument("--azimuth", type=finite_float, default=RenderStyle.azimuth, help="camera azimuth, deg")
+    p.add_argument(
+        "--elevation", type=finite_float, default=RenderStyle.elevation, help="camera elevation, deg"
+    )
+    p.add_argument("--distance", type=finite_float, default=RenderStyle.distance, help="camera distance, m")
     p.add_argument(
         "--backend",
         choices=sorted(_CONTEXT_MODULES),

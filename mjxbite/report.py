@@ -29,6 +29,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
+from mjxbite.cliargs import finite_float
 from mjxbite.ranking import TieSet, best_sets, describe  # noqa: E402
 from mjxbite.schema import PARAMETER_NAMES, Phase, Status  # noqa: E402
 
@@ -1090,7 +1091,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, required=True, help="output folder")
     parser.add_argument(
         "--threshold",
-        type=float,
+        type=finite_float,
         default=DEFAULT_FORCE_THRESHOLD_N,
         help=f"peak-force threshold in N (default {DEFAULT_FORCE_THRESHOLD_N}, a placeholder: see docs/report.md)",
     )

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from mjxbite.cliargs import finite_float
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 
 __all__ = ["BiteResult", "main", "simulate_bite"]
@@ -98,10 +99,10 @@ def _unit(name: str) -> str:
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m mjxbite.run", description="Simulate one bite transfer.")
-    p.add_argument("--alpha", type=float, required=True, help="entry angle alpha, deg")
-    p.add_argument("--depth", type=float, required=True, help="insertion depth d, mm")
-    p.add_argument("--beta", type=float, required=True, help="exit angle beta, deg")
-    p.add_argument("--exit-depth", type=float, required=True, help="exit depth e, mm")
+    p.add_argument("--alpha", type=finite_float, required=True, help="entry angle alpha, deg")
+    p.add_argument("--depth", type=finite_float, required=True, help="insertion depth d, mm")
+    p.add_argument("--beta", type=finite_float, required=True, help="exit angle beta, deg")
+    p.add_argument("--exit-depth", type=finite_float, required=True, help="exit depth e, mm")
     p.add_argument("--tier", choices=("mocap", "arm", "rigid"), help="scene tier (default: the config's)")
     p.add_argument(
         "--engine", choices=("auto", "cpu", "mjx", "warp"), help="default: the config's run.engine"

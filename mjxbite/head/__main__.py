@@ -31,6 +31,7 @@ import sys
 import time
 from dataclasses import replace
 
+from mjxbite.cliargs import finite_float
 from mjxbite.head.build import HeadError, HeadOptions, SoftMaterial, build_head, load_head, write_head
 from mjxbite.head.mass import MASS_DISTRIBUTIONS
 from mjxbite.head.skinning import SkinningError
@@ -43,7 +44,7 @@ USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError, SkullError)
 
 def _numbers(text: str, count: int, what: str) -> tuple[float, ...]:
     try:
-        values = tuple(float(x) for x in text.split(","))
+        values = tuple(finite_float(x) for x in text.split(","))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
     if len(values) != count:
@@ -71,8 +72,10 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--forward", default="z", help="the axis the face looks along (x|y|z|-x|-y|-z)")
     b.add_argument("--mouth", type=_triple, help="lip centre X,Y,Z in the mesh's own coordinates and units")
     b.add_argument("--vertices", type=int, default=HeadOptions().vertices, help="target tet vertex count")
-    b.add_argument("--young", type=float, default=SoftMaterial().young_pa, help="Young's modulus (Pa)")
-    b.add_argument("--poisson", type=float, default=SoftMaterial().poisson, help="Poisson ratio (0, 0.5)")
+    b.add_argument("--young", type=finite_float, default=SoftMaterial().young_pa, help="Young's modulus (Pa)")
+    b.add_argument(
+        "--poisson", type=finite_float, default=SoftMaterial().poisson, help="Poisson ratio (0, 0.5)"
+    )
     b.add_argument(
         "--mass-distribution",
         default=SoftMaterial().mass_distribution,
@@ -81,11 +84,14 @@ def _parser() -> argparse.ArgumentParser:
     )
     b.add_argument(
         "--envelope-mm",
-        type=float,
+        type=finite_float,
         help="how far the tet surface may stray from the mesh (default: fTetWild's, ~0.4 mm); ~2 for scans",
     )
     b.add_argument(
-        "--rest-jaw-deg", type=float, default=HeadShape().rest_jaw_deg, help="jaw opening the mesh shows"
+        "--rest-jaw-deg",
+        type=finite_float,
+        default=HeadShape().rest_jaw_deg,
+        help="jaw opening the mesh shows",
     )
     b.add_argument("--skull", help="upper skull mesh (OBJ/STL/PLY); default: the procedural skull")
     b.add_argument("--jaw", help="mandible mesh, in the same frame as --skull (required with --skull)")
@@ -94,9 +100,13 @@ def _parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--skull-up", default="y", help="the skull meshes' up axis (OpenSim: y)")
     b.add_argument("--skull-forward", default="x", help="the axis the skull's face looks along (OpenSim: x)")
-    b.add_argument("--skull-scale", type=float, help="uniform skull scale (default: fitted to the head)")
+    b.add_argument(
+        "--skull-scale", type=finite_float, help="uniform skull scale (default: fitted to the head)"
+    )
     b.add_argument("--tmj", type=_triple, help="jaw hinge centre X,Y,Z in the skull files' coordinates")
-    b.add_argument("--jaw-mesh-deg", type=float, default=0.0, help="jaw opening the --jaw mesh is drawn at")
+    b.add_argument(
+        "--jaw-mesh-deg", type=finite_float, default=0.0, help="jaw opening the --jaw mesh is drawn at"
+    )
     b.add_argument("--skull-transform", type=_matrix, help="row-major 4x4: skull files -> mouth frame (m)")
 
     c = sub.add_parser("check", help="simulate a head folder at rest and through a jaw cycle")
