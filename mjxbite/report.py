@@ -403,12 +403,12 @@ def _plot_traces(
         ax.set_xlim(0, max(t[-1] if n else 1.0, step))
         ax.set_ylim(bottom=0)
     axes[-1, 0].set_xlabel("time (s)" if dt else "step (dt unknown)")
-    if seen_phases:
-        handles = [
-            Patch(facecolor=_PHASE_COLOR[Phase(p)], alpha=0.6, label=Phase(p).name.lower())
-            for p in sorted(seen_phases)
-            if p in Phase._value2member_map_
-        ]
+    handles = [
+        Patch(facecolor=_PHASE_COLOR[Phase(p)], alpha=0.6, label=Phase(p).name.lower())
+        for p in sorted(seen_phases)
+        if p in Phase._value2member_map_
+    ]
+    if handles:
         fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=8, frameon=False)
         fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / fig.get_figheight()))
     else:
@@ -522,8 +522,9 @@ def select_trajectories(frame: pd.DataFrame, highlight: list[dict] | None = None
         specs: list[dict] = [{"label": "paper suboptimal example", **PAPER_SUBOPTIMAL}]
     else:
         specs = list(highlight)
+    simulated = status != "pending"  # a pending row has no traces to plot
     for i, spec in enumerate(specs):
-        labels = _match_rows(frame, spec)
+        labels = [lb for lb in _match_rows(frame, spec) if simulated.loc[lb]]
         if not labels:
             continue
         ok_labels = [lb for lb in labels if ok.loc[lb]]
