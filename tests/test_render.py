@@ -132,7 +132,11 @@ def test_skin_coloured_by_per_vertex_impulse(backend: str) -> None:
     style = RenderStyle(width=320, height=240, contacts=False, vertex_map="impulse", vertex_scale=5.0)
     frames = render_bite(OPTIMUM, timing=SHORT, dt=DT, times_s=[DT, closing * DT], style=style)
     plain = render_bite(
-        OPTIMUM, timing=SHORT, dt=DT, times_s=[closing * DT], style=RenderStyle(width=320, height=240, contacts=False)
+        OPTIMUM,
+        timing=SHORT,
+        dt=DT,
+        times_s=[closing * DT],
+        style=RenderStyle(width=320, height=240, contacts=False),
     )
     assert frames.n_contact_geoms.tolist() == [0, 0]  # no contact spheres: the vertices carry the colour
     # In contact, the coloured vertices change the frame against the same frame without them.

@@ -355,7 +355,9 @@ def test_a_file_with_no_finished_trajectory_gets_a_report(tmp_path):
 
     path = tmp_path / "pending.h5"
     params = np.array([[90, 70, 90, 10.0], [100, 80, 80, 40.0]])  # the paper's two bites, never run
-    SweepStore.create(path, params=params, nstep=10, dt=0.01, config_text="x", provenance={"engine": "cpu"}).close()
+    SweepStore.create(
+        path, params=params, nstep=10, dt=0.01, config_text="x", provenance={"engine": "cpu"}
+    ).close()
     s = report.write_report_from_file(path, tmp_path / "rep")
     assert s.n_ok == 0 and s.best_by_total is None and not s.ties
     assert "no trajectory to plot" in s.notes

@@ -512,7 +512,9 @@ def test_maps_round_trip_with_the_surface(tmp_path):
     np.testing.assert_allclose(got["vertices"], SURFACE["vertices"])
     np.testing.assert_allclose(got["vertex_impulse_n_s"][[2, 0]], maps["vertex_impulse_n_s"], rtol=1e-6)
     assert np.isnan(got["vertex_impulse_n_s"][[1, 3]]).all(), "not-done rows have no map, not zeros"
-    np.testing.assert_allclose(store.load_maps(path, index=2)["vertex_impulse_n_s"], maps["vertex_impulse_n_s"][0], rtol=1e-6)
+    np.testing.assert_allclose(
+        store.load_maps(path, index=2)["vertex_impulse_n_s"], maps["vertex_impulse_n_s"][0], rtol=1e-6
+    )
     with pytest.raises(StoreError, match="out of range"):
         store.load_maps(path, index=[7])
 
@@ -546,7 +548,9 @@ def test_a_format_1_file_loads_with_a_warning_and_is_not_resumed(tmp_path):
         tr, me, st, fs, msg = gen(0, np.array([0]), 5)
         s.write_batch(np.array([0]), tr, {k: v for k, v in me.items() if k not in drop}, st, fs, msg)
     _as_format_1(path, drop)
-    with pytest.warns(store.StoreFormatWarning, match="32 strongest contacts.*soft_impulse_n_s, bone_peak_force_n"):
+    with pytest.warns(
+        store.StoreFormatWarning, match="32 strongest contacts.*soft_impulse_n_s, bone_peak_force_n"
+    ):
         frame = store.load(path)
     assert frame.attrs["missing_metrics"] == list(drop) and bool(frame.loc[0, "done"])
     with pytest.raises(StoreError, match="no per-vertex maps: it is in results format 1"):
@@ -581,7 +585,9 @@ def test_a_corrupted_scene_attribute_is_caught(tmp_path):
     import hashlib
 
     prov = {**PROV, "scene_xml": "<mujoco/>", "scene_xml_sha256": hashlib.sha256(b"<mujoco/>").hexdigest()}
-    SweepStore.create(path, params=np.zeros((1, 4)), nstep=3, dt=0.01, config_text=CONFIG, provenance=prov).close()
+    SweepStore.create(
+        path, params=np.zeros((1, 4)), nstep=3, dt=0.01, config_text=CONFIG, provenance=prov
+    ).close()
     assert store.load_attrs(path)["scene_xml"] == "<mujoco/>"
     with h5py.File(path, "r+") as h5:
         h5.attrs["scene_xml"] = "<mujoco model='x'/>"
