@@ -389,6 +389,11 @@ _MAX_AXIS_VALUES = 10_000
 _RANGE_KEYS = ("start", "stop", "step")
 
 
+#: The most points one sweep takes (the paper's grid is 600): beyond this a sweep is hours of GPU time
+#: per setting and its results file tens of GB; several sweeps keep each one resumable and readable.
+MAX_GRID_POINTS = 100_000
+
+
 @dataclass(frozen=True)
 class GridConfig:
     """The bite parameters to simulate.
@@ -437,6 +442,16 @@ class GridConfig:
                     raise ConfigError(
                         f"'grid.mode' \"zip\" needs axes of equal length; got {shown}", key="grid"
                     )
+        count = len(pts)
+        if axes:
+            sizes = [len(axes[n]) for n in PARAMETER_NAMES]
+            count += math.prod(sizes) if self.mode == "product" else sizes[0]
+        if count > MAX_GRID_POINTS:
+            raise ConfigError(
+                f"grid has {count:,} points, more than {MAX_GRID_POINTS:,}: split it into several sweeps "
+                "(one per entry angle, say) or coarsen its steps",
+                key="grid",
+            )
         arr = self.points()
         try:
             validate_parameters(arr)

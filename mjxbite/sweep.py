@@ -393,6 +393,48 @@ class _Progress:
         self.bar.close()
 
 
+#: What one trajectory-step of a batch holds in memory: the plan (65 B), the traces (63 B), the per-step
+#: inputs (64-112 B) and the metrics' float64 temporaries (~120 B), measured on the shipped scene; plus
+#: 8 B per actuator. A batch may take up to MEMORY_SHARE of the memory available when the sweep starts.
+BATCH_BYTES_PER_STEP = 400
+MEMORY_SHARE = 0.5
+
+
+def _available_memory_bytes() -> int:
+    """MemAvailable from /proc/meminfo (Linux), else the physical memory."""
+    with contextlib.suppress(OSError, ValueError):
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+
+
+def fit_batch_size(
+    requested: int, n_points: int, nstep: int, nu: int, available_bytes: int | None = None
+) -> int:
+    """The batch size to run: ``requested`` if it fits in memory, for 0 (one batch) the most that fits.
+
+    Refuses (SweepInputError, with the numbers) a requested batch, or a single trajectory, that does not.
+    """
+    per = nstep * (BATCH_BYTES_PER_STEP + 8 * nu)
+    available = _available_memory_bytes() if available_bytes is None else available_bytes
+    fits = int(MEMORY_SHARE * available // per)
+    gb = 1e9
+    if fits < 1:
+        raise SweepInputError(
+            f"one trajectory of {nstep} steps needs ~{per / gb:.1f} GB and {available / gb:.1f} GB are "
+            "available: shorten the timing or lengthen the timestep"
+        )
+    if requested == 0:
+        return 0 if n_points <= fits else fits
+    if requested > fits:
+        raise SweepInputError(
+            f"a batch of {requested} trajectories x {nstep} steps needs ~{requested * per / gb:.1f} GB and "
+            f"{available / gb:.1f} GB are available: use --batch {fits} or less (or 0 to fit it automatically)"
+        )
+    return requested
+
+
 def _batches(pending: np.ndarray, batch_size: int, min_batches: int = 1) -> list[np.ndarray]:
     if len(pending) == 0:
         return []
@@ -505,6 +547,10 @@ def run_sweep(
         max_depth = _max_depth(scene)
         points = validate_grid(points, max_depth)
         nstep = sweep_nstep(cfg, points, max_depth)
+        fitted = fit_batch_size(batch_size, len(points), nstep, scene.model.nu)
+        if fitted != batch_size:
+            echo(f"note: {len(points)} trajectories do not fit in one batch here: batches of {fitted}")
+            batch_size = fitted
         use_ray = ray_address is not None
         if use_ray:
             ray = _import_ray()

@@ -451,3 +451,13 @@ def test_numpy_values_are_accepted_and_normalised():
     cfg = with_overrides(default_config(), {"run.batch_size": np.int64(4)})
     assert cfg.run.batch_size == 4 and type(cfg.run.batch_size) is int
     assert parse_config(config_to_toml(cfg)) == cfg
+
+
+def test_a_grid_past_the_limit_is_refused_before_it_is_built():
+    # 32^4 = 1,048,576 points: refused from the axis lengths, without building the point array.
+    axes = "".join(
+        f"{name} = {{ start = {start}, stop = {start + 31}, step = 1 }}\n"
+        for name, start in zip(PARAMETER_NAMES, (80, 50, 80, 0), strict=True)
+    )
+    e = error(f"[grid]\n{axes}")
+    assert "grid has 1,048,576 points, more than 100,000: split it into several sweeps" in str(e)

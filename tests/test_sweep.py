@@ -305,3 +305,17 @@ def test_resume_refuses_a_head_rebuilt_into_the_same_folder(tmp_path):
     with pytest.raises(store.StoreError, match="written with a different compiled scene"):
         run_sweep(cfg, out, resume=True, report_dir=None, progress=False, verbose=False)
     assert store.load(out)["done"].sum() == 0  # nothing written
+
+
+def test_batches_fit_the_memory_or_are_refused_with_the_numbers():
+    from mjxbite.sweep import BATCH_BYTES_PER_STEP, SweepInputError, fit_batch_size
+
+    per = 1000 * (BATCH_BYTES_PER_STEP + 8)  # one trajectory of 1000 steps, one actuator
+    available = 10 * per  # half of it, 5 trajectories, may be used
+    assert fit_batch_size(0, 4, 1000, 1, available) == 0  # fits in one batch
+    assert fit_batch_size(0, 20_736, 1000, 1, available) == 5  # a 12^4 grid: batches that fit
+    assert fit_batch_size(3, 20_736, 1000, 1, available) == 3
+    with pytest.raises(SweepInputError, match=r"a batch of 8 trajectories .* use --batch 5 or less"):
+        fit_batch_size(8, 20_736, 1000, 1, available)
+    with pytest.raises(SweepInputError, match="one trajectory of 1000 steps needs"):
+        fit_batch_size(0, 1, 1000, 1, per)
