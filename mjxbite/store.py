@@ -327,12 +327,15 @@ def _open_read(path: str) -> Iterator[h5py.File]:
         except (OSError, ValueError, RuntimeError, KeyError) as exc:
             raise _unreadable(path, exc) from exc
         try:
-            fmt = h5.attrs.get("mjxbite_format")
-            if isinstance(fmt, bytes):
-                fmt = fmt.decode()
+            try:
+                fmt = h5.attrs.get("mjxbite_format")
+                if isinstance(fmt, bytes):
+                    fmt = fmt.decode()
+                version = int(h5.attrs.get("format_version", -1))
+            except (OSError, ValueError, RuntimeError, KeyError, TypeError) as exc:
+                raise _unreadable(path, exc) from exc
             if fmt != FORMAT_NAME:
                 raise _unreadable(path, "an HDF5 file without the mjxbite_format attribute")
-            version = int(h5.attrs.get("format_version", -1))
             if version > FORMAT_VERSION:
                 raise _unreadable(path, f"format_version {version} is newer than this mjxbite reads")
             yield h5
@@ -385,7 +388,8 @@ def _check_digests(path: str, attrs: Mapping[str, Any]) -> None:
         if (
             text_key in attrs
             and sha_key in attrs
-            and hashlib.sha256(str(attrs[text_key]).encode()).hexdigest() != attrs[sha_key]
+            and hashlib.sha256(str(attrs[text_key]).encode("utf-8", "surrogateescape")).hexdigest()
+            != attrs[sha_key]
         ):
             raise StoreError(
                 f"{path}: the stored {text_key} does not match its {sha_key}: the file is corrupt; "

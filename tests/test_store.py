@@ -595,3 +595,36 @@ def test_a_corrupted_scene_attribute_is_caught(tmp_path):
         store.load_attrs(path)
     with pytest.raises(StoreError, match="scene_xml does not match"):
         SweepStore.open_resume(path, config_text=CONFIG)
+
+
+CORRUPT_READER = textwrap.dedent(
+    """
+    import sys
+    from mjxbite import store
+    try:
+        store.load(sys.argv[1]); store.load_attrs(sys.argv[1]); store.load_traces(sys.argv[1])
+        print("read")
+    except store.StoreError as exc:
+        print("StoreError", exc)
+    """
+)
+
+
+def test_flipped_blocks_anywhere_give_a_store_error_and_never_hang(tmp_path):
+    path = tmp_path / "good.h5"
+    with make(path, n=6, nstep=40) as s:
+        write(s, range(6))
+    blob = path.read_bytes()
+    outcomes = set()
+    for offset in range(0, len(blob) - 64, max(512, len(blob) // 24)):
+        bad = bytearray(blob)
+        for i in range(offset, offset + 64):
+            bad[i] ^= 0xA5
+        target = tmp_path / f"bad{offset}.h5"
+        target.write_bytes(bytes(bad))
+        res = subprocess.run(
+            [sys.executable, "-c", CORRUPT_READER, str(target)], capture_output=True, text=True, timeout=60
+        )
+        assert res.returncode == 0, f"offset {offset}: {res.stderr[-800:]}"  # no traceback, no crash
+        outcomes.add(res.stdout.split()[0])
+    assert "StoreError" in outcomes
