@@ -382,6 +382,33 @@ def _read(path: str, dset: h5py.Dataset, sel: Any = ()) -> np.ndarray:
         ) from None
 
 
+def _changed_keys(stored_text: str, given_text: str, most: int = 4) -> str:
+    """What differs between two config texts (TOML), as 'key: old -> new' for up to ``most`` keys."""
+    import tomllib
+
+    def flat(text: str) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+
+        def walk(prefix: str, value: Any) -> None:
+            if isinstance(value, dict):
+                for k, v in value.items():
+                    walk(f"{prefix}.{k}" if prefix else k, v)
+            else:
+                out[prefix] = value
+
+        walk("", tomllib.loads(text))
+        return out
+
+    try:
+        old, new = flat(stored_text), flat(given_text)
+    except tomllib.TOMLDecodeError:
+        return "its stored config text is not TOML"
+    keys = sorted(k for k in old.keys() | new.keys() if old.get(k, "(none)") != new.get(k, "(none)"))
+    shown = [f"{k}: {old.get(k, '(none)')!r} -> {new.get(k, '(none)')!r}" for k in keys[:most]]
+    more = f" and {len(keys) - most} more" if len(keys) > most else ""
+    return ("changed " + "; ".join(shown) + more) if keys else "the same keys, written differently"
+
+
 def _check_digests(path: str, attrs: Mapping[str, Any]) -> None:
     """The config text and scene XML against the sha256 stored beside them."""
     for text_key, sha_key in (("config_text", "config_sha256"), ("scene_xml", "scene_xml_sha256")):
@@ -680,10 +707,10 @@ class SweepStore:
                     )
                 sha = hashlib.sha256(config_text.encode()).hexdigest()
                 if attrs.get("config_sha256") != sha:
+                    changed = _changed_keys(str(attrs.get("config_text", "")), config_text)
                     raise StoreError(
-                        f"{path} was written with a different config (sha256 {str(attrs.get('config_sha256'))[:12]}"
-                        f"...) than the one given (sha256 {sha[:12]}...); pass --force to overwrite it or choose "
-                        "another --out"
+                        f"{path} was written with a different config ({changed}); pass --force to overwrite it "
+                        "or choose another --out"
                     )
                 store = cls(path, jfd, durable=durable)
                 store.n = int(attrs["n_trajectories"])

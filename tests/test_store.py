@@ -238,13 +238,11 @@ def test_config_mismatch_on_resume(tmp_path):
     make(path).close()
     before = path.read_bytes()
     with pytest.raises(StoreError) as err:
-        SweepStore.open_resume(path, config_text="something else")
+        SweepStore.open_resume(path, config_text="[sweep]\nentry_angle_deg = [60, 100]\n[run]\nbatch = 2\n")
     msg = str(err.value)
     assert str(path) in msg and "different config" in msg and "--force" in msg and "--out" in msg
-    import hashlib
-
-    assert hashlib.sha256(CONFIG.encode()).hexdigest()[:12] in msg
-    assert hashlib.sha256(b"something else").hexdigest()[:12] in msg
+    # The refusal names what changed, old -> new.
+    assert "sweep.entry_angle_deg: [60, 90] -> [60, 100]" in msg and "run.batch: '(none)' -> 2" in msg
     assert path.read_bytes() == before and not os.path.exists(str(path) + ".journal")
 
 
