@@ -928,7 +928,10 @@ def load_config(path: str | Path) -> SweepConfig:
         raise ConfigError("no such config file", source=str(path)) from None
     except UnicodeDecodeError as exc:
         raise ConfigError(f"not UTF-8 text ({exc.reason} at byte {exc.start})", source=str(path)) from None
-    return parse_config(text, source=str(path), default_name=p.stem)
+    # The file's stem names the sweep unless it says otherwise; characters a name may not hold become _.
+    return parse_config(
+        text, source=str(path), default_name=re.sub(r"[^A-Za-z0-9_.-]", "_", p.stem) or "sweep"
+    )
 
 
 def default_config() -> SweepConfig:

@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
-from mjxbite.cliargs import finite_float
+from mjxbite.cliargs import finite_float, positive_int
 from mjxbite.ranking import TieSet, best_sets, describe  # noqa: E402
 from mjxbite.schema import PARAMETER_NAMES, Phase, Status  # noqa: E402
 
@@ -1096,8 +1096,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         default=DEFAULT_FORCE_THRESHOLD_N,
         help=f"peak-force threshold in N (default {DEFAULT_FORCE_THRESHOLD_N}, a placeholder: see docs/report.md)",
     )
-    parser.add_argument("--top", type=int, default=10, help="rows in the top / bottom ranking tables")
+    parser.add_argument(
+        "--top", type=positive_int, default=10, help="rows in the top / bottom ranking tables"
+    )
     args = parser.parse_args(argv)
+    if args.out.exists() and not args.out.is_dir():
+        print(
+            f"mjxbite.report: error: --out {args.out} is a file: give a folder for the report",
+            file=sys.stderr,
+        )
+        return 2
     if not args.results.is_file():
         why = "is a folder, not a results file" if args.results.is_dir() else "no such file"
         print(f"mjxbite.report: error: cannot read {args.results}: {why}", file=sys.stderr)

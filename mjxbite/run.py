@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from mjxbite.cliargs import finite_float
+from mjxbite.cliargs import finite_float, nonnegative_int
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 
 __all__ = ["BiteResult", "main", "simulate_bite"]
@@ -108,7 +108,7 @@ def _parser() -> argparse.ArgumentParser:
         "--engine", choices=("auto", "cpu", "mjx", "warp"), help="default: the config's run.engine"
     )
     p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
-    p.add_argument("--workers", type=int, help="CPU engine threads (default: the config's)")
+    p.add_argument("--workers", type=nonnegative_int, help="CPU engine threads (default: the config's)")
     p.add_argument("--config", type=Path, help="sweep config whose head, scene and timing to use")
     p.add_argument("--plot", type=Path, metavar="PATH.png", help="save the f_t trace with the phases shaded")
     return p

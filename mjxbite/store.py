@@ -658,6 +658,11 @@ class SweepStore:
             if durable:
                 with open(tmp, "rb+") as fh:
                     os.fsync(fh.fileno())
+            # mkstemp makes the file private (0600); a results file is as readable as the user's umask
+            # makes any other file (and as the report written beside it).
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
             os.replace(tmp, path)
             tmp, replaced = None, True
             if durable:

@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from mjxbite import __version__
+from mjxbite.cliargs import nonnegative_int
 from mjxbite.config import (
     SweepConfig,
     config_to_toml,
@@ -356,6 +357,21 @@ def _report_path(out: Path, report_dir: str | os.PathLike[str] | None) -> Path |
     return Path(report_dir)
 
 
+def _check_report_folder(folder: Path | None) -> None:
+    """Refuse, before any work, a report folder that could not be written after the sweep."""
+    if folder is None:
+        return
+    if folder.exists() and not folder.is_dir():
+        raise SweepInputError(f"--report {folder} is a file: give a folder for the report")
+    existing = folder if folder.exists() else next((p for p in folder.parents if p.exists()), Path("."))
+    if not existing.is_dir():
+        raise SweepInputError(f"--report {folder}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise SweepInputError(
+            f"--report {folder}: {existing} is not writable; choose another --report folder"
+        )
+
+
 class _Progress:
     """tqdm bar in world-steps (rate = world-steps/s, ETA) with the trajectory count as postfix."""
 
@@ -505,6 +521,11 @@ def run_sweep(
     if resume and force:
         raise SweepInputError("choose one of resume and force")
     out = Path(out) if out is not None else default_out(cfg)
+    if out.is_dir():
+        raise SweepInputError(
+            f"--out {out} is a folder: give a results file, e.g. {out / (cfg.name + '.h5')}"
+        )
+    _check_report_folder(_report_path(out, report_dir))
     if out is not None and out == default_out(cfg):
         out.parent.mkdir(parents=True, exist_ok=True)
     requested = engine or cfg.run.engine
@@ -814,8 +835,12 @@ def _parser() -> argparse.ArgumentParser:
         metavar="KEY=VALUE",
         help="override a config key, e.g. --set scene.iterations=25 (repeatable; TOML values)",
     )
-    p.add_argument("--batch", type=int, metavar="N", help="trajectories per batch (0 = all; default: config)")
-    p.add_argument("--workers", type=int, metavar="N", help="CPU threads, or Ray CPU actors (0 = all cores)")
+    p.add_argument(
+        "--batch", type=nonnegative_int, metavar="N", help="trajectories per batch (0 = all; default: config)"
+    )
+    p.add_argument(
+        "--workers", type=nonnegative_int, metavar="N", help="CPU threads, or Ray CPU actors (0 = all cores)"
+    )
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--resume", action="store_true", help="continue the pending trajectories of --out")
     mode.add_argument("--force", action="store_true", help="overwrite an existing --out")

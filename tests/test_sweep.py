@@ -319,3 +319,40 @@ def test_batches_fit_the_memory_or_are_refused_with_the_numbers():
         fit_batch_size(8, 20_736, 1000, 1, available)
     with pytest.raises(SweepInputError, match="one trajectory of 1000 steps needs"):
         fit_batch_size(0, 1, 1000, 1, per)
+
+
+def test_output_paths_are_checked_before_any_work(tmp_path, capsys):
+    folder = tmp_path / "results"
+    folder.mkdir()
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    assert main([str(QUICK), "--out", str(folder), "--no-progress"]) == 2
+    assert f"--out {folder} is a folder: give a results file, e.g. {folder / 'quick.h5'}" in _error_line(
+        capsys
+    )
+    out = tmp_path / "r.h5"
+    assert main([str(QUICK), "--out", str(out), "--report", str(a_file), "--no-progress"]) == 2
+    assert "is a file: give a folder for the report" in _error_line(capsys)
+    assert main([str(QUICK), "--out", str(out), "--report", str(a_file / "sub"), "--no-progress"]) == 2
+    assert "is a file, not a folder" in _error_line(capsys)
+    assert not out.exists()  # refused before the results file was made
+
+
+def test_a_config_file_name_with_spaces_names_the_sweep(tmp_path):
+    path = tmp_path / "my quick sweep.toml"
+    path.write_text(QUICK.read_text().replace('name = "quick"\n', ""))
+    assert load_config(path).name == "my_quick_sweep"
+
+
+def test_results_files_follow_the_umask(tmp_path):
+    import stat
+
+    old = os.umask(0o022)
+    try:
+        path = tmp_path / "p.h5"
+        store.SweepStore.create(
+            path, params=np.zeros((1, 4)), nstep=2, dt=0.01, config_text="x", provenance={}
+        ).close()
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o644
