@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from mjxbite.head.mass import MASS_DISTRIBUTIONS
-from mjxbite.head.skinning import TendonMaterial
+from mjxbite.head.skinning import TENDON_NORMALISATIONS, TendonMaterial
 from mjxbite.schema import PARAMETER_NAMES
 from mjxbite.trajectory import TrajectoryTiming, validate_parameters
 
@@ -303,6 +303,9 @@ class HeadConfig:
     tendon_stiffness: float = _f(TendonMaterial.stiffness_n_per_m, lo=0.0)  # N/m per skin-skull tendon
     tendon_damping: float = _f(TendonMaterial.damping_ns_per_m, lo=0.0)  # N s/m per tendon
     tendon_max_stretch_m: float = _f(TendonMaterial.max_stretch_m, lo=0.0, lo_open=True)  # before the limit
+    #: "per_bone_total" (default): tendon_stiffness/damping hold at the shipped head's tendon density and
+    #: each bone's total is kept on any mesh; "per_tendon": every tendon gets them (the total grows).
+    tendon_normalisation: str = _f(TendonMaterial.normalisation, choices=TENDON_NORMALISATIONS)
 
     def __post_init__(self) -> None:
         _validate_fields(self, "head")

@@ -494,7 +494,9 @@ def scene_from_config(cfg: SweepConfig) -> Scene:
         damping=SoftMaterial.damping,
         mass_distribution=built if hc.mass_distribution == "built" else hc.mass_distribution,
     )
-    tendon = TendonMaterial(hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m)
+    tendon = TendonMaterial(
+        hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m, hc.tendon_normalisation
+    )
     head = with_material(head, material, tendon)
     # SceneConfig's fields are SceneOptions' minus the spoon, which a config does not change.
     options = SceneOptions(**dataclasses.asdict(cfg.scene))

@@ -271,6 +271,14 @@ def test_unknown_key_with_suggestion():
     assert "unknown key 'grid.entry_angle_deg.stp'" in str(e)
 
 
+def test_tendon_normalisation_key():
+    assert default_config().head.tendon_normalisation == "per_bone_total"
+    cfg = with_overrides(default_config(), {"head.tendon_normalisation": "per_tendon"})
+    assert cfg.head.tendon_normalisation == "per_tendon"
+    with pytest.raises(ConfigError, match="'head.tendon_normalisation' must be one of"):
+        with_overrides(default_config(), {"head.tendon_normalisation": "per_area"})
+
+
 def test_a_removed_key_says_what_to_do():
     e = error("[scene]\ncontact_slots = 64\n")
     assert str(e) == (

@@ -158,3 +158,34 @@ def test_no_skull_flex_contact_after_skinning(shipped):
         if flex in (c.flex[0], c.flex[1]):
             geom = max(c.geom[0], c.geom[1])
             assert geom < 0 or model.geom_bodyid[geom] not in skull
+
+
+def test_tendons_share_each_bones_total_whatever_their_number():
+    """per_bone_total keeps each bone's attachment stiffness when a mesh has other tendon counts."""
+    from mjxbite.head.build import default_head
+    from mjxbite.head.skinning import REFERENCE_TENDONS, TendonMaterial, set_tendon_material
+
+    spec = default_head().spec()
+    skull = [t for t in spec.tendons if spec.site("anchor_" + t.name[5:]).parent.name == "skull"]
+    assert len(skull) == REFERENCE_TENDONS["skull"]  # the shipped head is the reference: unchanged
+    assert set(set_tendon_material(spec, TendonMaterial()).values()) == {1.0}
+    for t in skull[::2]:  # a head with half the skull tendons
+        spec.delete(t)
+    material = TendonMaterial(stiffness_n_per_m=500.0, damping_ns_per_m=2.0)
+    factor = set_tendon_material(spec, material)
+    assert factor == {"skull": 2.0, "mandible": 1.0}
+    model = spec.compile()
+    bone = {
+        model.tendon(i).name: spec.site("anchor_" + model.tendon(i).name[5:]).parent.name
+        for i in range(model.ntendon)
+    }
+    total = {
+        b: sum(model.tendon_stiffness[i] for i in range(model.ntendon) if bone[model.tendon(i).name] == b)
+        for b in ("skull", "mandible")
+    }
+    assert total["skull"] == pytest.approx(500.0 * REFERENCE_TENDONS["skull"])
+    assert total["mandible"] == pytest.approx(500.0 * REFERENCE_TENDONS["mandible"])
+    per_tendon = set_tendon_material(spec, TendonMaterial(normalisation="per_tendon"))
+    assert set(per_tendon.values()) == {1.0}
+    with pytest.raises(ValueError, match="tendon normalisation 'per_area'"):
+        TendonMaterial(normalisation="per_area")

@@ -13,23 +13,20 @@ import mujoco
 
 from mjxbite.head.build import FLEX_NAME, BuiltHead, SoftMaterial
 from mjxbite.head.mass import set_vertex_masses
-from mjxbite.head.skinning import TendonMaterial
+from mjxbite.head.skinning import TendonMaterial, set_tendon_material
 
 __all__ = ["apply_material", "with_material"]
 
 
 def apply_material(spec: mujoco.MjSpec, material: SoftMaterial, tendon: TendonMaterial) -> None:
-    """Set the flex material, share ``material.mass_kg`` among the vertices, set every skin tendon."""
+    """Set the flex material, share ``material.mass_kg`` among the vertices, set every skin tendon
+    (``TendonMaterial.normalisation`` says how the tendons of each bone share its stiffness)."""
     flex = spec.flex(FLEX_NAME)
     flex.young = material.young_pa
     flex.poisson = material.poisson
     flex.damping = material.damping
     set_vertex_masses(spec, FLEX_NAME, material.mass_kg, material.mass_distribution)
-    for t in spec.tendons:
-        if t.name.startswith("skin_"):
-            t.stiffness = [tendon.stiffness_n_per_m, 0.0, 0.0]
-            t.damping = [tendon.damping_ns_per_m, 0.0, 0.0]
-            t.range = [0.0, tendon.max_stretch_m]
+    set_tendon_material(spec, tendon)
 
 
 def with_material(head: BuiltHead, material: SoftMaterial, tendon: TendonMaterial) -> BuiltHead:

@@ -40,6 +40,45 @@ class TendonMaterial:
     stiffness_n_per_m: float = 500.0
     damping_ns_per_m: float = 2.0
     max_stretch_m: float = 0.02  # tendon length limit: beyond it a hard constraint takes over
+    #: "per_bone_total": stiffness and damping are per tendon at the shipped head's density
+    #: (REFERENCE_TENDONS), and each bone's total is kept, so a finer mesh's more tendons are each
+    #: weaker; "per_tendon": every tendon gets them as they are (the total grows with the mesh).
+    normalisation: str = "per_bone_total"
+
+    def __post_init__(self) -> None:
+        if self.normalisation not in TENDON_NORMALISATIONS:
+            raise ValueError(
+                f"tendon normalisation {self.normalisation!r}: choose one of {list(TENDON_NORMALISATIONS)}"
+            )
+
+
+#: How a tendon's stiffness follows the mesh (TendonMaterial.normalisation).
+TENDON_NORMALISATIONS = ("per_bone_total", "per_tendon")
+#: Tendons per bone of the shipped default head (366 vertices): the density at which TendonMaterial's
+#: per-tendon numbers hold. Skinning gives a mesh more tendons the finer it is (179 / 297 / 630 at
+#: 366 / 683 / 1235 vertices), which stiffened the whole attachment by 12-22% per refinement
+#: (docs/convergence.md); per bone, the total stays the shipped head's.
+REFERENCE_TENDONS = {"skull": 136, "mandible": 43}
+
+
+def set_tendon_material(spec: mujoco.MjSpec, material: TendonMaterial) -> dict[str, float]:
+    """Set every skin tendon of ``spec`` (``skin_<k>``, anchored at ``anchor_<k>``); returns the factor
+    each bone's tendons got (1 for ``per_tendon``, and for a bone the reference does not know)."""
+    tendons = [t for t in spec.tendons if t.name.startswith("skin_")]
+    bone_of = {t.name: spec.site("anchor_" + t.name.removeprefix("skin_")).parent.name for t in tendons}
+    counts: dict[str, int] = {}
+    for bone in bone_of.values():
+        counts[bone] = counts.get(bone, 0) + 1
+    factor = {
+        bone: REFERENCE_TENDONS.get(bone, n) / n if material.normalisation == "per_bone_total" else 1.0
+        for bone, n in counts.items()
+    }
+    for t in tendons:
+        f = factor[bone_of[t.name]]
+        t.stiffness = [material.stiffness_n_per_m * f, 0.0, 0.0]
+        t.damping = [material.damping_ns_per_m * f, 0.0, 0.0]
+        t.range = [0.0, material.max_stretch_m]
+    return factor
 
 
 def injective_nearest(contacts: np.ndarray, vertices: np.ndarray) -> np.ndarray:
@@ -151,3 +190,4 @@ def add_tendons(
         tendon.rgba = [0.2, 0.5, 1.0, 1.0]
         tendon.wrap_site(f"anchor_{k}")
         tendon.wrap_site(f"skin_{k}")
+    set_tendon_material(spec, material)
