@@ -266,3 +266,27 @@ def test_neck_anchors_follow_a_slanted_cut():
     assert set(neck_cut_vertices(slanted, 0.01, normal)) == set(level)
     zs = slanted.vertices[:, 2]
     assert len(np.flatnonzero(zs < zs.min() + 0.01)) < len(level) / 2
+
+
+def test_cli_builds_a_graded_head_fine_at_the_mouth(tmp_path):
+    """--mouth-vertices: elements around the mouth half the size of the cranium's, same vertex budget."""
+    out = tmp_path / "graded"
+    built = _cli("build", "--vertices", "500", "--mouth-vertices", "1000", "--out", str(out))
+    assert built.returncode == 0, built.stderr
+    head = load_head(out)
+    assert head.info["mouth_refinement"] == {
+        "surface_vertices": 1000,
+        "radius_m": 0.075,
+        "centre_m": [-0.05, 0.0, 0.0],
+    }
+    assert abs(head.info["nvertex"] - 500) <= VERTEX_TOLERANCE * 500
+    model = head.spec().compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_flex(model, data)
+    ends = data.flexvert_xpos[model.flex_edge.reshape(-1, 2)]
+    length = np.linalg.norm(ends[:, 0] - ends[:, 1], axis=1)
+    near = np.linalg.norm(ends.mean(axis=1) - np.array([-0.05, 0.0, 0.0]), axis=1) < 0.075
+    assert np.median(length[near]) < 0.7 * np.median(length[~near])
+    bad = _cli("build", "--vertices", "500", "--mouth-vertices", "10", "--out", str(tmp_path / "x"))
+    assert bad.returncode == 2 and "mouth refinement needs >= 60 surface vertices" in bad.stderr

@@ -3,6 +3,7 @@
     python -m mjxbite.head build --out DIR [--mesh PATH --units m --up y --forward z --mouth X,Y,Z]
                                  [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
                                  [--mass-distribution even|volume] [--envelope-mm MM]
+                                 [--mouth-vertices N --mouth-radius-mm 75]
                                  [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44]
@@ -31,13 +32,13 @@ import sys
 import time
 from dataclasses import replace
 
-from mjxbite.cliargs import finite_float
+from mjxbite.cliargs import finite_float, positive_int
 from mjxbite.head.build import HeadError, HeadOptions, SoftMaterial, build_head, load_head, write_head
 from mjxbite.head.mass import MASS_DISTRIBUTIONS
 from mjxbite.head.skinning import SkinningError
 from mjxbite.head.skullmesh import SkullError, SkullMeshes
 from mjxbite.head.surface import HeadShape, SurfaceError, load_surface, procedural_head
-from mjxbite.head.tetra import TetError
+from mjxbite.head.tetra import MouthRefinement, TetError
 
 USER_ERRORS = (SurfaceError, TetError, HeadError, SkinningError, SkullError)
 
@@ -86,6 +87,18 @@ def _parser() -> argparse.ArgumentParser:
         "--envelope-mm",
         type=finite_float,
         help="how far the tet surface may stray from the mesh (default: fTetWild's, ~0.4 mm); ~2 for scans",
+    )
+    b.add_argument(
+        "--mouth-vertices",
+        type=positive_int,
+        help="grade the mesh: decimate the surface around the mouth as finely as a uniform N-vertex "
+        "surface (e.g. 1500), the rest as coarse as --vertices needs (docs/convergence.md)",
+    )
+    b.add_argument(
+        "--mouth-radius-mm",
+        type=finite_float,
+        default=MouthRefinement.radius_m * 1000.0,
+        help="radius of the fine region around the mouth (centre 50 mm behind the lips), mm",
     )
     b.add_argument(
         "--rest-jaw-deg",
@@ -147,6 +160,9 @@ def _build(args: argparse.Namespace) -> int:
         material=material,
         skull_meshes=_skull_meshes(args),
         envelope_m=None if args.envelope_mm is None else args.envelope_mm / 1000.0,
+        mouth=None
+        if args.mouth_vertices is None
+        else MouthRefinement(surface_vertices=args.mouth_vertices, radius_m=args.mouth_radius_mm / 1000.0),
     )
     head = build_head(surface, options, progress=_say)
     out = write_head(head, args.out)

@@ -29,7 +29,7 @@ from mjxbite.head.skinning import (
 from mjxbite.head.skull import SkullShape, add_skull, fit_skull, head_dimensions
 from mjxbite.head.skullmesh import SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import HeadSurface, procedural_head
-from mjxbite.head.tetra import TetMesh, tet_quality, tetrahedralize
+from mjxbite.head.tetra import MouthRefinement, TetMesh, tet_quality, tetrahedralize
 
 __all__ = [
     "FLEX_NAME",
@@ -91,6 +91,8 @@ class HeadOptions:
     #: was built); ~2 mm suits a detailed scan at a few hundred vertices (mjxbite.head.tetra).
     envelope_m: float | None = None
     lip_zone_depth_m: float = 0.012  # contacts in front of this depth count as lip contacts
+    #: A graded mesh, fine around the mouth and coarse over the cranium (None: uniform, as shipped).
+    mouth: MouthRefinement | None = None
 
 
 @dataclass
@@ -203,7 +205,9 @@ def build_head(
         )
     skull = options.skull or (fit.shape if fit else fit_skull(head_dimensions(surface.mesh)))
     say(f"tetrahedralising to ~{options.vertices} vertices (fTetWild)")
-    tets = tetrahedralize(surface.mesh, options.vertices, envelope_m=options.envelope_m, progress=say)
+    tets = tetrahedralize(
+        surface.mesh, options.vertices, envelope_m=options.envelope_m, mouth=options.mouth, progress=say
+    )
     quality = tet_quality(tets)
 
     spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
@@ -257,6 +261,8 @@ def build_head(
     }
     if options.envelope_m is not None:  # only then: a default build's head.json stays as it was
         info["envelope_m"] = options.envelope_m
+    if options.mouth is not None:
+        info["mouth_refinement"] = asdict(options.mouth)
     if fit is not None:  # only then: a procedural head's head.json stays as it was
         info["skull_meshes"] = {
             "skull": options.skull_meshes.skull_path,

@@ -20,6 +20,7 @@ import trimesh
 
 __all__ = [
     "MIN_VERTICES",
+    "MouthRefinement",
     "TetError",
     "TetMesh",
     "TetQuality",
@@ -117,18 +118,59 @@ def tet_quality(mesh: TetMesh) -> TetQuality:
     )
 
 
-def _tetwild(surface: trimesh.Trimesh, n_surface: int, envelope_m: float | None) -> TetMesh:
+@dataclass(frozen=True)
+class MouthRefinement:
+    """A graded mesh: the surface inside a sphere around the mouth is decimated to ``surface_vertices``
+    (as if the whole surface had that many), the rest as coarse as the vertex target needs.
+
+    The contact forces fall with element size where the spoon presses (docs/convergence.md); the cranium
+    carries none. Fine inside and coarse outside, a 766-vertex head gave the forces of a uniform 1244-vertex
+    one. Mouth frame, metres; the default sphere takes in the lips and the whole 105 mm cavity.
+    """
+
+    surface_vertices: int = 1500
+    radius_m: float = 0.075
+    centre_m: tuple[float, float, float] = (-0.05, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        if self.surface_vertices < MIN_VERTICES or not self.radius_m > 0:
+            raise TetError(
+                f"mouth refinement needs >= {MIN_VERTICES} surface vertices and a positive radius, got "
+                f"{self.surface_vertices} and {self.radius_m:g} m"
+            )
+
+
+def _decimate(surface: trimesh.Trimesh, n_surface: int) -> tuple[np.ndarray, np.ndarray]:
     import fast_simplification
-    import pytetwild
 
     reduction = 1.0 - n_surface / len(surface.vertices)
-    if reduction > 0:
-        verts, faces = fast_simplification.simplify(
-            surface.vertices, surface.faces, target_reduction=reduction
-        )
-    else:
-        verts, faces = surface.vertices, surface.faces
-    verts = np.asarray(verts, np.float64)
+    if reduction <= 0:
+        return np.asarray(surface.vertices, np.float64), np.asarray(surface.faces)
+    verts, faces = fast_simplification.simplify(surface.vertices, surface.faces, target_reduction=reduction)
+    return np.asarray(verts, np.float64), np.asarray(faces)
+
+
+def _graded(
+    surface: trimesh.Trimesh, n_surface: int, mouth: MouthRefinement
+) -> tuple[np.ndarray, np.ndarray]:
+    """The fine decimation's faces inside the sphere and the coarse one's outside it. The strip between
+    them stays open: fTetWild's winding-number inside test closes it."""
+    parts = []
+    for n, inside in ((mouth.surface_vertices, True), (n_surface, False)):
+        verts, faces = _decimate(surface, n)
+        near = np.linalg.norm(verts - np.asarray(mouth.centre_m), axis=1) < mouth.radius_m
+        keep = near[faces].all(axis=1) if inside else (~near[faces]).all(axis=1)
+        parts.append((verts, faces[keep]))
+    (v_in, f_in), (v_out, f_out) = parts
+    return np.concatenate([v_in, v_out]), np.concatenate([f_in, f_out + len(v_in)])
+
+
+def _tetwild(
+    surface: trimesh.Trimesh, n_surface: int, envelope_m: float | None, mouth: MouthRefinement | None = None
+) -> TetMesh:
+    import pytetwild
+
+    verts, faces = _decimate(surface, n_surface) if mouth is None else _graded(surface, n_surface, mouth)
     envelope = {} if envelope_m is None else {"epsilon": envelope_m / float(np.linalg.norm(np.ptp(verts, 0)))}
     # One thread: fewer run-to-run differences, though fTetWild is not deterministic even so (the same
     # input gave 349/359/365 vertices), which is why the default head is shipped built.
@@ -160,11 +202,13 @@ def tetrahedralize(
     tolerance: float = 0.12,
     max_trials: int = 10,
     envelope_m: float | None = None,
+    mouth: MouthRefinement | None = None,
     progress: Callable[[str], None] | None = None,
 ) -> TetMesh:
     """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality.
 
     ``envelope_m``: how far the tet mesh's surface may stray from the input (None: fTetWild's default).
+    ``mouth``: grade the mesh, fine around the mouth (the coarse rest is what the target adjusts).
     """
     if envelope_m is not None and not envelope_m > 0:
         raise TetError(f"envelope {envelope_m:g} m must be positive")
@@ -181,7 +225,7 @@ def tetrahedralize(
     best_count: TetMesh | None = None  # closest count regardless of quality, for the error message
     problem: str | None = None
     for trial in range(max_trials):
-        mesh = _tetwild(surface, n_surface, envelope_m)
+        mesh = _tetwild(surface, n_surface, envelope_m, mouth)
         trouble = quality_problem(tet_quality(mesh))
         if progress:
             note = f" (rejected: {trouble})" if trouble else ""
