@@ -36,6 +36,7 @@ __all__ = [
     "TIERS",
     "Controls",
     "controls_for",
+    "head_from_config",
     "readout_spec",
     "scene_from_config",
     "Scene",
@@ -104,6 +105,7 @@ class Scene:
     init_qpos: np.ndarray | None = None
     xml: str = ""  # the scene as MJCF, for provenance
     readout: ReadoutSpec | None = None
+    head_xml: str = ""  # the head it was built from (with head_info: enough to build it again elsewhere)
 
     @property
     def has_flex(self) -> bool:
@@ -344,7 +346,7 @@ def _build_mocap(head: BuiltHead, options: SceneOptions) -> Scene:
     spec = head.spec()
     _set_options(spec, options, has_flex=True)
     _mocap_spoon(spec, options)
-    return _finish("mocap", spec, head.info, options)
+    return _finish("mocap", spec, head.info, options, head_xml=head.xml)
 
 
 def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
@@ -385,6 +387,7 @@ def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
         tier="arm",
         model=model,
         head_info=head.info,
+        head_xml=head.xml,
         options=options,
         jaw_actuator=model.actuator("jaw").id,
         mocap_id=None,
@@ -414,7 +417,7 @@ def _build_rigid(head: BuiltHead, options: SceneOptions) -> Scene:
     spec = rigid_head_spec(head.info)
     _set_options(spec, options, has_flex=False)
     _mocap_spoon(spec, options)
-    return _finish("rigid", spec, head.info, options)
+    return _finish("rigid", spec, head.info, options, head_xml=head.xml)
 
 
 #: Tier registry: name -> builder. A new tier is a new entry, not a new branch.
@@ -477,8 +480,8 @@ def controls_for(scene: Scene, plan: TrajectoryBatch) -> Controls:
     return Controls(ctrl, None, None)
 
 
-def scene_from_config(cfg: SweepConfig) -> Scene:
-    """Config -> head (shipped, cached or a built folder, with the config's material) -> compiled scene."""
+def head_from_config(cfg: SweepConfig) -> BuiltHead:
+    """The config's head (shipped, cached or a built folder) with the config's material and tendons."""
     from mjxbite.head.build import HeadOptions, SoftMaterial, default_head, load_head
     from mjxbite.head.material import with_material
     from mjxbite.head.skinning import TendonMaterial
@@ -497,7 +500,16 @@ def scene_from_config(cfg: SweepConfig) -> Scene:
     tendon = TendonMaterial(
         hc.tendon_stiffness, hc.tendon_damping, hc.tendon_max_stretch_m, hc.tendon_normalisation
     )
-    head = with_material(head, material, tendon)
+    return with_material(head, material, tendon)
+
+
+def scene_from_config(cfg: SweepConfig, head: BuiltHead | None = None) -> Scene:
+    """Config -> head (``head_from_config``, unless ``head`` is given) -> compiled scene.
+
+    Give ``head`` where the scene must be another process's exactly (a Ray actor): a head that is not
+    the shipped one is built per machine, and fTetWild differs every build.
+    """
+    head = head_from_config(cfg) if head is None else head
     # SceneConfig's fields are SceneOptions' minus the spoon, which a config does not change.
     options = SceneOptions(**dataclasses.asdict(cfg.scene))
     return build_scene(head, options)

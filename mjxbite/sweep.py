@@ -628,7 +628,7 @@ def run_sweep(
         try:
             if use_ray:
                 _run_ray(ray, ray_address, cfg, config_text, eng.name, points, pending, nstep, batch_size,
-                         workers, writer, bar)  # fmt: skip
+                         workers, writer, bar, scene)  # fmt: skip
             else:
                 for idx in _batches(pending, batch_size):
                     outcome = simulate_points(cfg, scene, eng, points[idx], indices=idx, nstep=nstep,
@@ -739,15 +739,35 @@ def _import_ray() -> Any:
 
 
 class SweepWorker:
-    """Body of a Ray actor: compiles the scene once from the config text, then simulates batches."""
+    """Body of a Ray actor: compiles the driver's scene once, then simulates batches.
 
-    def __init__(self, config_text: str, engine_name: str, workers: int = 1) -> None:
+    The driver sends its head (MJCF text and info) and its scene's sha256: an actor on another node
+    would otherwise build its own head (a head that is not the shipped one is built per machine, and
+    fTetWild differs every build), and one file would hold bites of several heads.
+    """
+
+    def __init__(
+        self,
+        config_text: str,
+        engine_name: str,
+        workers: int,
+        head_xml: str,
+        head_info: dict,
+        scene_sha256: str,
+    ) -> None:
         from mjxbite.config import parse_config
         from mjxbite.engines.select import make_engine
+        from mjxbite.head.build import BuiltHead
         from mjxbite.scene import scene_from_config
 
         self.cfg = parse_config(config_text, source="<ray>")
-        self.scene = scene_from_config(self.cfg)
+        self.scene = scene_from_config(self.cfg, BuiltHead(head_xml, head_info))
+        got = hashlib.sha256((self.scene.xml or "").encode()).hexdigest()
+        if got != scene_sha256:
+            raise SweepInputError(
+                f"a Ray actor compiled another scene than the driver (sha256 {got[:12]}, driver "
+                f"{scene_sha256[:12]}): are the nodes' MuJoCo and mjxbite versions the driver's?"
+            )
         self.engine = make_engine(engine_name, **_engine_kwargs(engine_name, workers))
 
     def run(self, indices: np.ndarray, points: np.ndarray, nstep: int) -> BatchOutcome:
@@ -770,6 +790,7 @@ def _run_ray(
     workers: int,
     writer: Any,
     bar: _Progress,
+    scene: Any,
 ) -> None:
     if not ray.is_initialized():
         ray.init(address=None if address == "local" else address, log_to_driver=False)
@@ -786,7 +807,10 @@ def _run_ray(
     batches = _batches(pending, batch_size, min_batches=max(1, min(n_actors, len(pending))))
     n_actors = max(1, min(n_actors, len(batches)))
     actor_cls = ray.remote(SweepWorker)
-    actors = [actor_cls.options(**options).remote(config_text, engine_name, 1) for _ in range(n_actors)]
+    head = (scene.head_xml, scene.head_info, hashlib.sha256((scene.xml or "").encode()).hexdigest())
+    actors = [
+        actor_cls.options(**options).remote(config_text, engine_name, 1, *head) for _ in range(n_actors)
+    ]
     todo: Iterator[np.ndarray] = iter(batches)
     running: dict[Any, Any] = {}
 

@@ -356,3 +356,21 @@ def test_results_files_follow_the_umask(tmp_path):
     finally:
         os.umask(old)
     assert stat.S_IMODE(path.stat().st_mode) == 0o644
+
+
+def test_a_ray_worker_compiles_the_drivers_scene_or_refuses(tmp_path):
+    """Actors get the driver's head, not a build of their own; another scene is refused, not mixed in."""
+    import hashlib
+
+    from mjxbite.scene import scene_from_config
+    from mjxbite.sweep import SweepInputError, SweepWorker
+
+    cfg = parse_config(tiny_text(points=POINTS[:1]), source="tiny.toml")
+    text = config_to_toml(cfg)
+    scene = scene_from_config(cfg)
+    sha = hashlib.sha256(scene.xml.encode()).hexdigest()
+    worker = SweepWorker(text, "cpu", 1, scene.head_xml, scene.head_info, sha)
+    assert worker.scene.xml == scene.xml
+    other = scene.head_xml.replace('mass="0.0136612"', 'mass="0.0136613"', 1)  # another build's head
+    with pytest.raises(SweepInputError, match="a Ray actor compiled another scene than the driver"):
+        SweepWorker(text, "cpu", 1, other, scene.head_info, sha)
