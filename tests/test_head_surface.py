@@ -107,3 +107,13 @@ def test_folder_that_is_not_a_head(tmp_path):
     (tmp_path / "head.json").write_text("{not json")
     with pytest.raises(HeadError, match="not valid JSON"):
         load_head(tmp_path)
+
+
+def test_a_vertex_target_beyond_the_surface_says_so():
+    import trimesh
+
+    from mjxbite.head.tetra import TetError, tetrahedralize
+
+    sphere = trimesh.creation.icosphere(subdivisions=2, radius=0.1)  # 162 vertices
+    with pytest.raises(TetError, match="vertex target 100000 is more than this surface gives"):
+        tetrahedralize(sphere, 100_000)

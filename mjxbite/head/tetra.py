@@ -252,6 +252,12 @@ def tetrahedralize(
     assert best_count is not None
     if best is None:
         raise TetError(f"every fTetWild trial had bad elements ({problem}); try another --vertices")
+    if best.nvert < 0.5 * target_vertices and n_surface >= len(surface.vertices) - 1:
+        raise TetError(
+            f"vertex target {target_vertices} is more than this surface gives: its finest mesh had "
+            f"{best_count.nvert} vertices from all {len(surface.vertices)} surface vertices; pass a smaller "
+            "--vertices or a denser surface mesh"
+        )
     if abs(best.nvert - target_vertices) > 0.5 * target_vertices:
         raise TetError(
             f"could not mesh this surface near {target_vertices} vertices with good elements "
