@@ -26,7 +26,7 @@ from mjxbite.head import (
     procedural_head,
 )
 from mjxbite.head.build import SoftMaterial, neck_cut_normal, neck_cut_vertices
-from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetMesh
+from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetError, TetMesh
 
 SHARED = Path(__file__).parents[1].parent / "shared"
 ICT_MESH = SHARED / "assets" / "heads" / "ict_facekit" / "ict_head_closed_jawOpen.stl"
@@ -268,6 +268,28 @@ def test_neck_anchors_follow_a_slanted_cut():
     assert len(np.flatnonzero(zs < zs.min() + 0.01)) < len(level) / 2
 
 
+def test_graded_input_is_fine_at_the_mouth_and_coarse_elsewhere():
+    """What fTetWild is given with a MouthRefinement: the fine decimation inside the sphere only."""
+    from mjxbite.head.surface import procedural_head
+    from mjxbite.head.tetra import MouthRefinement, _decimate, _graded
+
+    surface = procedural_head().mesh
+    mouth = MouthRefinement(surface_vertices=1500)
+
+    def faces_in_and_out(verts, faces):
+        near = np.linalg.norm(verts - np.array(mouth.centre_m), axis=1) < mouth.radius_m
+        return int(near[faces].all(axis=1).sum()), int((~near[faces]).all(axis=1).sum())
+
+    fine_in, _ = faces_in_and_out(*_decimate(surface, 1500))
+    _, coarse_out = faces_in_and_out(*_decimate(surface, 200))
+    # The mouth as a uniform 1500-vertex decimation has it, the rest as a 200-vertex one.
+    assert faces_in_and_out(*_graded(surface, 200, mouth)) == (fine_in, coarse_out)
+    assert fine_in > 3 * faces_in_and_out(*_decimate(surface, 200))[0]
+    with pytest.raises(TetError, match="mouth refinement needs"):
+        MouthRefinement(surface_vertices=10)
+
+
+@pytest.mark.benchmark  # fTetWild takes 20 s to minutes for this input (it is not deterministic)
 def test_cli_builds_a_graded_head_fine_at_the_mouth(tmp_path):
     """--mouth-vertices: elements around the mouth half the size of the cranium's, same vertex budget."""
     out = tmp_path / "graded"
