@@ -525,7 +525,8 @@ def run_sweep(
         raise SweepInputError(
             f"--out {out} is a folder: give a results file, e.g. {out / (cfg.name + '.h5')}"
         )
-    _check_report_folder(_report_path(out, report_dir))
+    if out.parent.is_dir():  # else the store refuses the results file first, naming its folder
+        _check_report_folder(_report_path(out, report_dir))
     if out is not None and out == default_out(cfg):
         out.parent.mkdir(parents=True, exist_ok=True)
     requested = engine or cfg.run.engine

@@ -158,7 +158,9 @@ def test_cli_build_and_check_a_coarse_head(tmp_path):
     # here only the report is tested (exit 1 = FAIL is a valid answer); the shipped head must pass.
     assert checked.returncode in (0, 1), checked.stderr
     assert "rest sag (mm)" in checked.stdout and "lip opening (mm)" in checked.stdout
-    assert checked.stdout.strip().splitlines()[-1] == ("OK" if checked.returncode == 0 else "FAIL")
+    # The verdict follows the table; hints on what to change may follow the verdict.
+    verdicts = [line for line in checked.stdout.splitlines() if line in ("OK", "FAIL")]
+    assert verdicts == ["OK" if checked.returncode == 0 else "FAIL"]
 
 
 @pytest.mark.shared
