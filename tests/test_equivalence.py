@@ -133,6 +133,12 @@ WARP_SUMMED_PEAK_RTOL = 0.05
 #: twice as many flex contacts as MuJoCo Warp for the same touch, most of them carrying almost no force,
 #: so the per-contact mean differs by ~29% (total) while the summed force agrees to 0.5%. See the xfail.
 WARP_FT_PEAK_RTOL = 0.05
+#: Per-vertex loads over the window (the readout's one rule on both engines, docs/metrics.md): measured
+#: impulse maps L1 1.3% apart (correlation 0.99994, the same 10 vertices loaded), peak vertex load 3.3%,
+#: largest loaded area 1.6%.
+WARP_MAP_L1_RTOL = 0.03
+WARP_PEAK_VERTEX_LOAD_RTOL = 0.06
+WARP_LOADED_AREA_RTOL = 0.05
 #: The whole-bite GPU check (lead's machine): first bounds, to be confirmed there (docs/equivalence.md).
 WARP_GPU_SUMMED_TOTAL_RTOL = 0.10
 WARP_GPU_SUMMED_CUMULATIVE_TOL = 0.10
@@ -175,6 +181,19 @@ def test_warp_cpu_matches_cpu_on_a_soft_contact_window(warp_cpu_runs):
     # The lip force (summed over lip-zone contacts) is the same physics: as close as the summed force.
     lip = cumulative_error(ref.traces["lip_force_n"][0], other.traces["lip_force_n"][0])
     assert lip < WARP_SUMMED_CUMULATIVE_TOL
+
+
+def test_warp_cpu_gives_the_same_vertex_loads(warp_cpu_runs):
+    scene, plan, ref, other = warp_cpu_runs
+    a, b = ref.vertex_impulse_n_s[0], other.vertex_impulse_n_s[0]
+    assert a.sum() > 0 and np.count_nonzero(a) >= 5, "the window must load several vertices"
+    assert np.abs(a - b).sum() / a.sum() < WARP_MAP_L1_RTOL
+    for name, tol in (
+        ("peak_vertex_load_n", WARP_PEAK_VERTEX_LOAD_RTOL),
+        ("loaded_area_mm2", WARP_LOADED_AREA_RTOL),
+    ):
+        x, y = ref.traces[name][0].max(), other.traces[name][0].max()
+        assert abs(float(y) - float(x)) / float(x) < tol, name
 
 
 @pytest.mark.xfail(
