@@ -374,3 +374,18 @@ def test_a_ray_worker_compiles_the_drivers_scene_or_refuses(tmp_path):
     other = scene.head_xml.replace('mass="0.0136612"', 'mass="0.0136613"', 1)  # another build's head
     with pytest.raises(SweepInputError, match="a Ray actor compiled another scene than the driver"):
         SweepWorker(text, "cpu", 1, other, scene.head_info, sha)
+
+
+def test_a_bite_that_did_not_run_has_nan_metrics_not_zeros():
+    """At dt 10 ms the flex M+K solve fails at step 0: the bite is labelled and has no numbers."""
+    from mjxbite.engines.cpu import CpuEngine
+    from mjxbite.scene import scene_from_config
+    from mjxbite.sweep import simulate_points
+
+    cfg = parse_config(
+        tiny_text(points=POINTS[:1]).replace("timestep_s = 2e-3", "timestep_s = 1e-2"), source="t.toml"
+    )
+    out = simulate_points(cfg, scene_from_config(cfg), CpuEngine(workers=1), cfg.points())
+    assert out.status.tolist() != [1], "this bite was expected to fail"
+    assert all(np.isnan(values[0]) for values in out.metrics.values())
+    assert np.isnan(out.maps["vertex_impulse_n_s"][0]).all()
