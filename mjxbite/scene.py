@@ -17,6 +17,7 @@ collide with nothing, so every contact the engines see is a spoon-head contact.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -113,7 +114,12 @@ class Scene:
 
     @property
     def lip_zone_depth_m(self) -> float:
-        return float(self.head_info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M))
+        return self.readout.lip_zone_depth_m
+
+    @property
+    def xml_sha256(self) -> str:
+        """sha256 of the scene's MJCF: what a results file records, resume and Ray actors compare."""
+        return hashlib.sha256(self.xml.encode()).hexdigest()
 
     def initial_state(self) -> np.ndarray:
         """Full physics state at t = 0 (the arm, if any, already at its start configuration)."""
@@ -288,13 +294,10 @@ def _geom_tissue(model: mujoco.MjModel, spoon_geoms: np.ndarray) -> np.ndarray:
     return tissue
 
 
-def readout_spec(
-    model: mujoco.MjModel, lip_zone_depth_m: float, qpos: np.ndarray | None = None
-) -> ReadoutSpec:
-    """What :mod:`mjxbite.readout` needs of ``model``: sensor addresses, contact classes, the surface.
-
-    The surface's rest areas are taken at ``qpos`` (the scene's start configuration; qpos0 if None).
-    """
+def readout_spec(model: mujoco.MjModel, head_info: dict, qpos: np.ndarray | None = None) -> ReadoutSpec:
+    """What :mod:`mjxbite.readout` needs of ``model``: sensor addresses, contact classes, the surface, and
+    the head's lip-zone depth. The surface's rest areas are taken at ``qpos`` (the scene's start
+    configuration; qpos0 if None)."""
     if model.nflex > 1:
         raise SceneError(f"a scene has at most one flex (the soft head), this one has {model.nflex}")
     spoon_geoms = np.flatnonzero(model.geom_bodyid == model.body(SPOON_BODY).id).astype(np.int32)
@@ -313,7 +316,7 @@ def readout_spec(
         sensors=_sensor_layout(model),
         geom_tissue=_geom_tissue(model, spoon_geoms),
         spoon_geoms=spoon_geoms,
-        lip_zone_depth_m=lip_zone_depth_m,
+        lip_zone_depth_m=float(head_info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M)),
         surface=surface,
     )
 
@@ -337,7 +340,7 @@ def _finish(tier: str, spec: mujoco.MjSpec, head_info: dict, options: SceneOptio
         jaw_actuator=model.actuator("jaw").id,
         mocap_id=mocap if mocap >= 0 else None,
         xml=spec.to_xml(),
-        readout=readout_spec(model, float(head_info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M))),
+        readout=readout_spec(model, head_info),
         **kw,
     )
 
@@ -395,7 +398,7 @@ def _build_arm(head: BuiltHead, options: SceneOptions) -> Scene:
         arm_qpos_adr=qadr,
         init_qpos=init,
         xml=spec.to_xml(),
-        readout=readout_spec(model, float(head.info.get("lip_zone_depth_m", LIP_ZONE_DEPTH_M)), init),
+        readout=readout_spec(model, head.info, init),
     )
 
 

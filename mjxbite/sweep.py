@@ -24,7 +24,6 @@ import argparse
 import contextlib
 import dataclasses
 import datetime as _dt
-import hashlib
 import importlib.metadata
 import math
 import os
@@ -266,7 +265,7 @@ def provenance(
         "description": cfg.description,
         "scene_tier": scene.tier,
         "scene_xml": xml,
-        "scene_xml_sha256": hashlib.sha256(xml.encode()).hexdigest(),
+        "scene_xml_sha256": scene.xml_sha256,
         "engine": engine.name,
         "engine_reason": reason,
         "device": _device(engine),
@@ -287,7 +286,7 @@ def _check_same_scene(out: Path, attrs: dict[str, Any], scene: Any) -> None:
     from mjxbite import store as store_mod
 
     now = {
-        "scene_xml_sha256": hashlib.sha256((scene.xml or "").encode()).hexdigest(),
+        "scene_xml_sha256": scene.xml_sha256,
         "mjxbite_version": __version__,
         **{k: v for k, v in _versions().items() if k in ("mujoco_version", "mujoco_warp_version")},
     }
@@ -763,7 +762,7 @@ class SweepWorker:
 
         self.cfg = parse_config(config_text, source="<ray>")
         self.scene = scene_from_config(self.cfg, BuiltHead(head_xml, head_info))
-        got = hashlib.sha256((self.scene.xml or "").encode()).hexdigest()
+        got = self.scene.xml_sha256
         if got != scene_sha256:
             raise SweepInputError(
                 f"a Ray actor compiled another scene than the driver (sha256 {got[:12]}, driver "
@@ -808,7 +807,7 @@ def _run_ray(
     batches = _batches(pending, batch_size, min_batches=max(1, min(n_actors, len(pending))))
     n_actors = max(1, min(n_actors, len(batches)))
     actor_cls = ray.remote(SweepWorker)
-    head = (scene.head_xml, scene.head_info, hashlib.sha256((scene.xml or "").encode()).hexdigest())
+    head = (scene.head_xml, scene.head_info, scene.xml_sha256)
     actors = [
         actor_cls.options(**options).remote(config_text, engine_name, 1, *head) for _ in range(n_actors)
     ]
