@@ -290,9 +290,8 @@ class HeadConfig:
     """
 
     source: str = _f("default", nonempty=True)  # "default" = procedural head, else a built head folder
-    vertices: int = _f(
-        342, lo=50, hi=100_000
-    )  # tet-mesh vertices, surface and interior, after simplification (paper: 342)
+    #: Tet-mesh vertices, surface and interior, after simplification (paper: 342).
+    vertices: int = _f(342, lo=50, hi=100_000)
     young_pa: float = _f(5e4, lo=0.0, lo_open=True)
     poisson: float = _f(0.4, lo=0.0, hi=0.5, lo_open=True, hi_open=True)
     mass_kg: float = _f(5.0, lo=0.0, lo_open=True)  # total head mass (paper: 5 kg)

@@ -237,8 +237,8 @@ def contact_tissue(contacts: StepContacts, spec: ReadoutSpec) -> np.ndarray:
     return _partner(contacts, spec)[0]
 
 
-def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.ndarray]:
-    """Each contact's Tissue and the side (0/1) that is not the spoon."""
+def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each contact's Tissue, the side (0/1) that is not the spoon, and whether that side is the flex."""
     geom = contacts.geom
     spoon = np.isin(geom, spec.spoon_geoms)
     other = np.where(spoon[:, 0], 1, 0)
@@ -249,7 +249,7 @@ def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.
     tissue = np.where(
         on_flex, int(Tissue.SOFT), spec.geom_tissue[np.clip(other_geom, 0, None)].astype(np.int64)
     )
-    return np.where(is_spoon_contact, tissue, int(Tissue.NONE)), other
+    return np.where(is_spoon_contact, tissue, int(Tissue.NONE)), other, on_flex
 
 
 def reduce_step(
@@ -263,7 +263,7 @@ def reduce_step(
     ``flex_vertex_pos_m`` is the soft head's current vertex positions (nvert, 3), None without a flex.
     """
     out = np.zeros(NREDUCED)
-    tissue, other = _partner(contacts, spec)
+    tissue, other, on_flex = _partner(contacts, spec)
     head = tissue != int(Tissue.NONE)
     normal = np.where(head, contacts.normal_n, 0.0)
     soft = tissue == int(Tissue.SOFT)
@@ -290,7 +290,7 @@ def reduce_step(
     finite = np.isfinite(sensordata).all() and np.isfinite(contacts.normal_n).all()
     surface = spec.surface
     load = np.zeros(surface.nsurf if surface is not None else 0)
-    on_flex = soft & (contacts.flex[np.arange(len(other)), other] >= 0)
+    on_flex &= soft
     if surface is not None and flex_vertex_pos_m is not None and on_flex.any():
         finite = finite and np.isfinite(flex_vertex_pos_m).all()
         idx = np.flatnonzero(on_flex)

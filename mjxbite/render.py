@@ -482,7 +482,7 @@ def iter_bite_frames(
     steps = frame_steps(plan, times_s=times_s, phase=phase, phase_fraction=phase_fraction, fps=fps)
     if info is not None:
         info.update(backend=chosen, plan=plan, scene=scene, steps=steps)
-    from mjxbite.engines.base import apply_inputs
+    from mjxbite.engines.base import apply_inputs, reduce_mjdata
     from mjxbite.scene import controls_for
 
     controls = controls_for(scene, plan)
@@ -512,8 +512,6 @@ def iter_bite_frames(
             apply_inputs(scene, data, controls, 0, t)
             mujoco.mj_step(model, data)
             if style.vertex_map is not None:
-                from mjxbite.engines.base import reduce_mjdata
-
                 load = reduce_mjdata(scene, data)[1] / surface.vertex_area_m2 / 1000.0  # kPa
                 impulse += load * plan.dt
             if t not in wanted:

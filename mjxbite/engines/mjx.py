@@ -15,7 +15,7 @@ import numpy as np
 
 from mjxbite.engines.base import Engine, EngineResult, Progress, TraceBuffer
 from mjxbite.readout import NREDUCED, REDUCED, Tissue
-from mjxbite.scene import SPOON_BODY, SPOON_SITE, Scene, controls_for
+from mjxbite.scene import SPOON_SITE, Scene, controls_for
 from mjxbite.trajectory import TrajectoryBatch
 
 __all__ = ["MjxEngine"]
@@ -65,17 +65,13 @@ class MjxEngine(Engine):
         mujoco.mj_forward(model, data0)
         d0 = mjx.put_data(model, data0)
 
-        spoon = model.body(SPOON_BODY).id
-        spoon_geoms = jp.asarray(np.flatnonzero(model.geom_bodyid == spoon))
+        spoon_geoms = jp.asarray(scene.readout.spoon_geoms)
         geom_tissue = jp.asarray(scene.readout.geom_tissue.astype(np.int32))
         site = model.site(SPOON_SITE).id
         jaw_adr = int(model.jnt_qposadr[model.joint("jaw").id])
         lip_depth = scene.readout.lip_zone_depth_m
         mocap = scene.mocap_id
         ncon = int(d0._impl.contact.dist.shape[0])
-
-        def col(name: str) -> int:
-            return REDUCED[name]
 
         def readout(d) -> jax.Array:
             con = d._impl.contact
@@ -113,11 +109,11 @@ class MjxEngine(Engine):
                 "min_contact_dist_m": jp.min(jp.where(head, con.dist, 0.0), initial=0.0),
             }
             for name, value in values.items():
-                out = out.at[col(name)].set(value)
-            out = out.at[col("net_force_x_n") : col("net_force_x_n") + 3].set(net)
-            out = out.at[col("tip_x_m") : col("tip_x_m") + 3].set(d.site_xpos[site])
+                out = out.at[REDUCED[name]].set(value)
+            out = out.at[REDUCED["net_force_x_n"] : REDUCED["net_force_x_n"] + 3].set(net)
+            out = out.at[REDUCED["tip_x_m"] : REDUCED["tip_x_m"] + 3].set(d.site_xpos[site])
             finite = jp.all(jp.isfinite(out)) & jp.all(jp.isfinite(d.qpos)) & jp.all(jp.isfinite(qvel))
-            return out.at[col("finite")].set(finite.astype(float))
+            return out.at[REDUCED["finite"]].set(finite.astype(float))
 
         def one_step(d, inputs):
             ctrl, mpos, mquat = inputs
