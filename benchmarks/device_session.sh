@@ -3,8 +3,8 @@
 # The wheels travel in pieces (.wchunks/, .whl/, .wsmall/, all git-ignored) and are installed into
 # /tmp/site, which survives between calls while the machine stays warm.
 #
-#   bash benchmarks/device_session.sh stash            # calls 1 and 2: copy the carried pieces
-#   bash benchmarks/device_session.sh install smoke bench   # call 3: assemble, install, measure
+#   bash benchmarks/device_session.sh stash            # calls 1 and 2 (carry .wcall1, .wcall2): copy the pieces
+#   bash benchmarks/device_session.sh install smoke bench   # call 3 (carry .wcall3): assemble, install, measure
 #   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
 #   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
@@ -28,13 +28,20 @@ export PYTHONPATH=/tmp/site:$PWD
 for step in "$@"; do
   case "$step" in
     stash)
-      mkdir -p /tmp/stash && cp .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
+      mkdir -p /tmp/stash && cp .wcall*/* .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
       ls /tmp/stash | wc -l ;;
     install)
-      mkdir -p /tmp/stash && cp .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
-      (cd /tmp/stash && cat warp.part00 warp.part01 warp.part02 > warp_lang-1.19.0-py3-none-manylinux_2_28_x86_64.whl \
-        && rm -f warp.part0* \
-        && python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site ./*.whl) 2>&1 | tail -3
+      mkdir -p /tmp/stash /tmp/site && cp .wcall*/* .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
+      (cd /tmp/stash && if ls warpso.part* >/dev/null 2>&1; then
+          # warp-lang repacked with xz (warp.so alone, and the rest less its examples and tests): 98 MB
+          # instead of the wheel's 149 MB, so that the wheels travel in three calls
+          cat warpso.part* | python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.stdin.buffer), sys.stdout.buffer)" > warp.so \
+            && python3 -c "import tarfile; tarfile.open('warprest.tar.xz').extractall('/tmp/site', filter='tar')" \
+            && mv warp.so /tmp/site/warp/bin/warp.so && rm -f warpso.part* warprest.tar.xz \
+            && echo "warp.so sha256 $(sha256sum /tmp/site/warp/bin/warp.so | cut -c1-64) expected $(cat warp.so.sha256)"
+        else
+          cat warp.part00 warp.part01 warp.part02 > warp_lang-1.19.0-py3-none-manylinux_2_28_x86_64.whl && rm -f warp.part0*
+        fi && python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site ./*.whl) 2>&1 | tail -3
       nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUT/gpu.txt"
       python3 -c "import mujoco, mujoco_warp, warp, jax; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'jax', jax.__version__, jax.devices())" 2>&1 | tail -2 ;;
     cache-in)
