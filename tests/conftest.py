@@ -3,6 +3,10 @@ modules use it.
 
 - ``head``: the shipped default head (``mjxbite.head.build.default_head()``), loaded once per
   session. Treat it as read-only (``with_material`` and ``build_scene`` copy it; nothing mutates it).
+- ``head_check``: ``check_head`` of that head (rest under gravity and a jaw cycle, ~5-9 s), run once
+  per session for every module that reads it.
+- ``procedural_surface``: ``mjxbite.head.procedural_head()``, the default procedural surface (marching
+  cubes on a 2 mm grid, ~3 s), made once per session. Read-only: a test that changes the mesh copies it.
 - ``has_cuda``: whether a CUDA device is visible to Warp (``mjxbite.engines.select.cuda_available``).
 - ``@pytest.mark.gpu`` (declared in pyproject.toml): the test needs a CUDA device; it is skipped with a
   reason when there is none, so CPU-only CI stays green and the GPU machine runs it. The CUDA probe
@@ -41,3 +45,17 @@ def head():
     from mjxbite.head.build import default_head
 
     return default_head()
+
+
+@pytest.fixture(scope="session")
+def head_check(head):
+    from mjxbite.head import check_head
+
+    return check_head(head)
+
+
+@pytest.fixture(scope="session")
+def procedural_surface():
+    from mjxbite.head import procedural_head
+
+    return procedural_head()

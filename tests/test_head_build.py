@@ -18,12 +18,9 @@ from mjxbite.head import (
     MIN_LIP_OPENING_M,
     SHIPPED_DEFAULT_DIR,
     HeadOptions,
-    build_checked_head,
     check_head,
-    default_head,
     load_head,
     load_surface,
-    procedural_head,
 )
 from mjxbite.head.build import SoftMaterial, neck_cut_normal, neck_cut_vertices
 from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetError, TetMesh
@@ -40,27 +37,17 @@ VERTEX_TOLERANCE = 0.12  # fTetWild's run-to-run spread around the target, and t
 # --- the shipped default ---------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def shipped():
-    return default_head()
-
-
-@pytest.fixture(scope="module")
-def shipped_check(shipped):
-    return check_head(shipped)
-
-
-def test_default_head_is_the_shipped_folder(shipped):
-    assert shipped.info == json.loads((SHIPPED_DEFAULT_DIR / "head.json").read_text())
-    assert shipped.xml == (SHIPPED_DEFAULT_DIR / "head.xml").read_text()
-    assert shipped.info["source"] == "procedural"
+def test_default_head_is_the_shipped_folder(head):
+    assert head.info == json.loads((SHIPPED_DEFAULT_DIR / "head.json").read_text())
+    assert head.xml == (SHIPPED_DEFAULT_DIR / "head.xml").read_text()
+    assert head.info["source"] == "procedural"
     for name in ("README.md", "LICENSE"):
         assert (SHIPPED_DEFAULT_DIR / name).is_file()
 
 
-def test_shipped_json_matches_xml(shipped):
+def test_shipped_json_matches_xml(head):
     model = mujoco.MjModel.from_xml_path(str(SHIPPED_DEFAULT_DIR / "head.xml"))
-    info = shipped.info
+    info = head.info
     assert model.nflexvert == info["nvertex"]
     assert model.flex_elemnum[0] == info["ntet"]
     assert model.ntendon == info["ntendon"]
@@ -69,8 +56,8 @@ def test_shipped_json_matches_xml(shipped):
     assert info["mujoco_version"] == mujoco.__version__
 
 
-def test_shipped_head_size_and_quality(shipped):
-    info = shipped.info
+def test_shipped_head_size_and_quality(head):
+    info = head.info
     assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
     q = info["quality"]
     assert q["n_inverted"] == 0 and q["n_degenerate"] == 0
@@ -79,15 +66,15 @@ def test_shipped_head_size_and_quality(shipped):
     assert info["cavity_depth_mm"] >= 80.0
 
 
-def test_shipped_head_is_stable_at_rest(shipped_check):
-    c = shipped_check
+def test_shipped_head_is_stable_at_rest(head_check):
+    c = head_check
     assert c.finite
     assert c.warnings == {}  # includes mjWARN_BADQACC, after which MuJoCo resets silently
     assert c.rest_sag_m < MAX_REST_SAG_M  # 10 mm after 1 s under gravity
 
 
-def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(shipped_check):
-    c = shipped_check
+def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(head_check):
+    c = head_check
     # Closed -> fully open (30 deg) must part the lips by more than 5 mm.
     assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
     assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
@@ -105,34 +92,6 @@ def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(shipped_check):
 #: took 20-210 s per build here and left slivers), and the mass is shared by element volume (an even
 #: share sagged the ear by 4-16 mm, the volume share 1.3-3.4 mm, in builds on the same settings).
 ICT_OPTIONS = HeadOptions(envelope_m=0.002, material=replace(SoftMaterial(), mass_distribution="volume"))
-
-
-@pytest.mark.shared
-@pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
-def test_ict_head_builds_and_is_stable():
-    # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
-    surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
-    assert surface.mesh.is_watertight
-    # fTetWild's mesh differs per build: of ~160 ICT builds ~15 failed the jaw cycle (closing it from 25
-    # deg crushed mouth-corner elements inside out for good, or the mandible's contacts took an
-    # upper-lip vertex), one let an ear sag 24 mm (docs/head-model.md). Every build is sound as a mesh;
-    # the check decides, and up to four builds are allowed, as `head build --attempts` does.
-    checked = build_checked_head(surface, ICT_OPTIONS, attempts=4)
-    info = checked.head.info
-    assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
-    q = info["quality"]
-    assert q["n_inverted"] == 0 and q["n_degenerate"] == 0 and q["min_dihedral_deg"] >= MIN_DIHEDRAL_DEG
-    assert info["mandible_turned_deg"] == 10.0  # from the layout's 15 deg to the scan's 25 deg
-    assert info["ntendon_mandible"] > 20  # the jaw holds the lower face (31-41 turned, 47-66 before)
-    c = checked.check
-    assert c.finite and c.warnings == {}, c.failures()
-    assert c.rest_sag_m < MAX_REST_SAG_M  # 1.3-4.0 mm measured
-    # The same checks and bounds as the shipped head.
-    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
-    assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
-    assert c.inverted_elements == 0
-    assert c.returned_m < 0.002
-    assert c.ok
 
 
 # --- the CLI ---------------------------------------------------------------------------------------------
@@ -165,7 +124,12 @@ def test_cli_build_and_check_a_coarse_head(tmp_path):
 
 @pytest.mark.shared
 @pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
-def test_cli_builds_the_ict_scan_as_documented(tmp_path):
+def test_cli_builds_the_ict_scan_as_documented_and_it_is_stable(tmp_path):
+    """One ICT build (minutes of fTetWild and checks) serves the documented command, the written head and
+    the check's bounds; the ``check`` command itself is run on the shipped and the coarse head."""
+    # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
+    surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
+    assert surface.mesh.is_watertight
     out = tmp_path / "ict"
     mouth = ",".join(str(x) for x in ICT_MOUTH)
     built = _cli(
@@ -173,17 +137,34 @@ def test_cli_builds_the_ict_scan_as_documented(tmp_path):
         *("--mouth", mouth, "--rest-jaw-deg", "25", "--envelope-mm", "2"),
         *("--mass-distribution", "volume", "--out", str(out)),
     )
-    # the build checks its head and rebuilds while the check fails (--attempts, default 3)
+    # fTetWild's mesh differs per build: of ~160 ICT builds ~15 failed the jaw cycle (closing it from 25
+    # deg crushed mouth-corner elements inside out for good, or the mandible's contacts took an
+    # upper-lip vertex), one let an ear sag 24 mm (docs/head-model.md). Every build is sound as a mesh;
+    # the check decides: the build checks its head and rebuilds while the check fails (--attempts,
+    # default 3).
     assert built.returncode == 0, built.stdout + built.stderr
     assert "check of build" in built.stdout and built.stdout.strip().splitlines()[-1] == "OK"
-    info = load_head(out).info
+    # the report of the last build's check, the one that passed
+    sag_mm = re.findall(r"rest sag \(mm\)\s+([0-9.]+)", built.stdout)
+    assert sag_mm and float(sag_mm[-1]) < 1000 * MAX_REST_SAG_M, built.stdout
+    assert "elements inverted by the cycle" in built.stdout
+    head = load_head(out)
+    info = head.info
     assert info["envelope_m"] == 0.002 and info["material"]["mass_distribution"] == "volume"
-    assert info["mandible_turned_deg"] == 10.0 and "max_tie_compression" not in info
-    checked = _cli("check", str(out))
-    assert checked.returncode == 0, checked.stdout  # the check of the written head, run again
-    sag_mm = re.search(r"rest sag \(mm\)\s+([0-9.]+)", checked.stdout)
-    assert sag_mm and float(sag_mm.group(1)) < 1000 * MAX_REST_SAG_M, checked.stdout
-    assert "elements inverted by the cycle" in checked.stdout
+    assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
+    q = info["quality"]
+    assert q["n_inverted"] == 0 and q["n_degenerate"] == 0 and q["min_dihedral_deg"] >= MIN_DIHEDRAL_DEG
+    assert info["mandible_turned_deg"] == 10.0 and "max_tie_compression" not in info  # 15 -> 25 deg
+    assert info["ntendon_mandible"] > 20  # the jaw holds the lower face (31-41 turned, 47-66 before)
+    c = check_head(head)  # the check of the written head, run again
+    assert c.finite and c.warnings == {}, c.failures()
+    assert c.rest_sag_m < MAX_REST_SAG_M  # 1.3-4.0 mm measured
+    # The same checks and bounds as the shipped head.
+    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
+    assert c.lip_gap_closed_m < c.lip_gap_rest_m < c.lip_gap_open_m
+    assert c.inverted_elements == 0
+    assert c.returned_m < 0.002
+    assert c.ok
 
 
 def test_cli_check_of_the_shipped_head_passes():
@@ -192,20 +173,20 @@ def test_cli_check_of_the_shipped_head_passes():
     assert checked.stdout.strip().splitlines()[-1] == "OK"
 
 
-def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, shipped):
+def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, head):
     built = _cli("build", "--out", str(tmp_path / "default"))
     assert built.returncode == 0, built.stderr
     info = load_head(tmp_path / "default").info
     # tetrahedralize guarantees the count within its tolerance of the target, not of the shipped head's
     # own draw (366): a rebuild gave 317, 25 from the target but 49 from the shipped head.
     assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
-    assert info["source_sha256"] == shipped.info["source_sha256"]  # the same procedural surface
-    # The tendon count follows fTetWild's mesh and is not reproducible: 15 rebuilds gave 179 (shipped) to
+    assert info["source_sha256"] == head.info["source_sha256"]  # the same procedural surface
+    # The tendon count follows fTetWild's mesh and is not reproducible: 15 rebuilds gave 179 (head) to
     # 257 tendons (+44%; a 35% bound failed in CI), 0.49-0.76 per vertex. What a rebuild must reproduce
     # is the skinning's share: a good part of the vertices tied to bone, far from none or all of them.
     assert 0.35 < info["ntendon"] / info["nvertex"] < 0.9
     assert info["ntendon_mandible"] > 20
-    assert info["ntet"] > 0 and np.isclose(info["cavity_depth_mm"], shipped.info["cavity_depth_mm"])
+    assert info["ntet"] > 0 and np.isclose(info["cavity_depth_mm"], head.info["cavity_depth_mm"])
 
 
 @pytest.mark.parametrize(
@@ -254,8 +235,8 @@ def _shipped_tets() -> TetMesh:
     )
 
 
-def test_neck_anchors_follow_a_slanted_cut():
-    tets, surface = _shipped_tets(), procedural_head().mesh
+def test_neck_anchors_follow_a_slanted_cut(procedural_surface):
+    tets, surface = _shipped_tets(), procedural_surface.mesh
     level = neck_cut_vertices(tets, 0.01, neck_cut_normal(surface))
     # On the level cut of the procedural head: the vertices within 10 mm of the lowest point.
     z = tets.vertices[:, 2]
@@ -274,12 +255,11 @@ def test_neck_anchors_follow_a_slanted_cut():
     assert len(np.flatnonzero(zs < zs.min() + 0.01)) < len(level) / 2
 
 
-def test_graded_input_is_fine_at_the_mouth_and_coarse_elsewhere():
+def test_graded_input_is_fine_at_the_mouth_and_coarse_elsewhere(procedural_surface):
     """What fTetWild is given with a MouthRefinement: the fine decimation inside the sphere only."""
-    from mjxbite.head.surface import procedural_head
     from mjxbite.head.tetra import MouthRefinement, _decimate, _graded
 
-    surface = procedural_head().mesh
+    surface = procedural_surface.mesh
     mouth = MouthRefinement(surface_vertices=1500)
 
     def faces_in_and_out(verts, faces):

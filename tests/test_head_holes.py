@@ -26,15 +26,14 @@ from mjxbite.head.surface import (
     MAX_SCAN_FACES,
     find_mouth,
     load_surface,
-    procedural_head,
     read_mesh,
     to_mouth_axes,
 )
 
 
 @pytest.fixture(scope="module")
-def closed_head() -> trimesh.Trimesh:
-    return procedural_head().mesh
+def closed_head(procedural_surface) -> trimesh.Trimesh:
+    return procedural_surface.mesh
 
 
 def _open(

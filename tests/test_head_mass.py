@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from mjxbite.head import FLEX_NAME, HeadError, check_head, default_head
+from mjxbite.head import FLEX_NAME, HeadError, check_head
 from mjxbite.head.build import SoftMaterial
 from mjxbite.head.mass import MIN_VOLUME_MASS_SHARE, vertex_mass_weights
 from mjxbite.head.material import with_material
@@ -51,15 +51,13 @@ def test_unknown_distribution_names_the_choices():
 
 
 @pytest.fixture(scope="module")
-def volume_head():
-    return with_material(
-        default_head(), replace(SoftMaterial(), mass_distribution="volume"), TendonMaterial()
-    )
+def volume_head(head):
+    return with_material(head, replace(SoftMaterial(), mass_distribution="volume"), TendonMaterial())
 
 
-def test_volume_head_keeps_the_total_mass_and_moves_it_inward(volume_head):
+def test_volume_head_keeps_the_total_mass_and_moves_it_inward(volume_head, head):
     model = volume_head.spec().compile()
-    even = default_head().spec().compile()
+    even = head.spec().compile()
     vertex = [model.body(f"{FLEX_NAME}_{i}").id for i in range(volume_head.info["nvertex"])]
     assert model.body_mass[vertex].sum() == pytest.approx(5.0)
     assert np.ptp(even.body_mass[vertex]) == pytest.approx(0.0, abs=1e-9)  # the paper's even share
@@ -70,9 +68,8 @@ def test_volume_head_keeps_the_total_mass_and_moves_it_inward(volume_head):
     assert volume_head.info["material"]["mass_distribution"] == "volume"
 
 
-def test_volume_head_is_stable_and_sags_less_than_even(volume_head):
-    volume = check_head(volume_head)
-    even = check_head(default_head())
+def test_volume_head_is_stable_and_sags_less_than_even(volume_head, head_check):
+    volume, even = check_head(volume_head), head_check
     assert volume.ok and volume.warnings == {}
     assert volume.rest_sag_m < even.rest_sag_m  # measured 2.1 mm against 4.9 mm
     data = mujoco.MjData(volume_head.spec().compile())

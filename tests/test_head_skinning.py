@@ -15,7 +15,6 @@ from mjxbite.head import (
     detect_skull_contacts,
     fit_skull,
     injective_nearest,
-    procedural_head,
     proximity_order,
     tetrahedralize,
 )
@@ -125,9 +124,8 @@ def test_no_contacts_is_an_empty_map():
 
 
 @pytest.fixture(scope="module")
-def coarse():
-    surface = procedural_head()
-    return surface, tetrahedralize(surface.mesh, 150)
+def coarse(procedural_surface):
+    return procedural_surface, tetrahedralize(procedural_surface.mesh, 150)
 
 
 def _unskinned(surface, tets: TetMesh) -> mujoco.MjModel:

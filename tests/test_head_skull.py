@@ -13,7 +13,7 @@ import pytest
 import trimesh
 from scipy.spatial import ConvexHull, cKDTree
 
-from mjxbite.head import MAX_REST_SAG_M, MIN_LIP_OPENING_M, check_head, load_head, procedural_head
+from mjxbite.head import MAX_REST_SAG_M, MIN_LIP_OPENING_M, check_head, load_head
 from mjxbite.head.build import SKULL_BITS
 from mjxbite.head.convex import convex_decomposition, points_in_hulls
 from mjxbite.head.skull import SkullShape, fit_skull, head_dimensions
@@ -46,8 +46,8 @@ CORRIDOR = np.stack(
 # --- the procedural skull's fit ------------------------------------------------------------------------
 
 
-def test_procedural_skull_fits_the_face_not_a_scans_shoulders():
-    head = procedural_head().mesh
+def test_procedural_skull_fits_the_face_not_a_scans_shoulders(procedural_surface):
+    head = procedural_surface.mesh
     # The default layout was drawn for the procedural head: it is fitted to it unchanged.
     fitted = fit_skull(head_dimensions(head))
     for part, drawn in zip(fitted.mandible, SkullShape().mandible, strict=True):
@@ -228,9 +228,8 @@ def myosim() -> SkullMeshes:
 
 
 @pytest.fixture(scope="module")
-def fitted(myosim):
-    surface = procedural_head()
-    return surface, fit_skull_meshes(surface, myosim)
+def fitted(myosim, procedural_surface):
+    return procedural_surface, fit_skull_meshes(procedural_surface, myosim)
 
 
 @needs_shared

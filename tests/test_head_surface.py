@@ -19,27 +19,22 @@ from mjxbite.head import (
 )
 
 
-@pytest.fixture(scope="module")
-def head():
-    return procedural_head()
-
-
-def test_procedural_head_is_watertight_adult_sized_with_a_deep_cavity(head):
-    mesh = head.mesh
+def test_procedural_head_is_watertight_adult_sized_with_a_deep_cavity(procedural_surface):
+    mesh = procedural_surface.mesh
     assert mesh.is_watertight
     assert mesh.volume > 0  # outward normals
     x, y, z = mesh.extents
     # An adult head (with a neck stub): 17-25 cm deep, 13-18 cm wide, 22-35 cm tall.
     assert 0.17 < x < 0.25 and 0.13 < y < 0.18 and 0.22 < z < 0.35, mesh.extents
     assert cavity_depth_m(mesh) >= 0.080  # a 60 mm spoon bowl plus margin fits
-    assert head.max_insertion_depth_mm >= 80.0
+    assert procedural_surface.max_insertion_depth_mm >= 80.0
 
 
-def test_procedural_head_is_deterministic(head):
+def test_procedural_head_is_deterministic(procedural_surface):
     again = procedural_head()
-    assert np.array_equal(head.mesh.vertices, again.mesh.vertices)
-    assert np.array_equal(head.mesh.faces, again.mesh.faces)
-    assert head.source_sha256 == again.source_sha256
+    assert np.array_equal(procedural_surface.mesh.vertices, again.mesh.vertices)
+    assert np.array_equal(procedural_surface.mesh.faces, again.mesh.faces)
+    assert procedural_surface.source_sha256 == again.source_sha256
 
 
 def _write(tmp_path, name, mesh: trimesh.Trimesh):

@@ -1,8 +1,9 @@
 """The readout stage: every spoon-head contact counted, soft tissue and bone apart, per-vertex loads.
 
-The whole-bite test holds the CPU engine's traces to sums taken directly over C MuJoCo's ``data.contact``
-with ``mj_contactForce`` at every step of a bite that makes more contacts than the old 32-slot sensor
-kept; the device test holds MuJoCo Warp's kernels to the host reduction on the same C MuJoCo state.
+The deep-bite test holds the CPU engine's traces to sums taken directly over C MuJoCo's ``data.contact``
+with ``mj_contactForce`` at every step of a deep bite's entry, which makes more contacts than the old
+32-slot sensor kept and reaches bone; the device test holds MuJoCo Warp's kernels to the host reduction
+on the same C MuJoCo state.
 """
 
 from __future__ import annotations
@@ -46,6 +47,12 @@ def test_surface_weights_follow_the_nearest_triangle():
     assert (surface.vert_candidates[4] >= 0).any()
 
 
+#: The deep bite's first steps, the settle and most of the entry (of 9450): the lips are touched from step
+#: 2620, more than 32 contacts form from 2985 and the bowl reaches the maxilla at 3198 (measured), so the
+#: window holds every kind of contact the readout tells apart, at a third of the whole bite's cost.
+DEEP_BITE_STEPS = 3500
+
+
 @pytest.fixture(scope="module")
 def deep_bite():
     """110/90/90/10 (default timing, dt 1 ms): the bowl reaches the maxilla and > 32 contacts form."""
@@ -56,7 +63,7 @@ def deep_bite():
         cfg.timing.to_timing(),
         cfg.scene.timestep_s,
         scene.max_insertion_depth_mm,
-    )
+    ).select(nstep=DEEP_BITE_STEPS)
     return scene, plan, CpuEngine(workers=1).run(scene, plan)
 
 
