@@ -189,13 +189,20 @@ def _assert_passes_the_shipped_heads_bounds(checked) -> None:
     assert checked.ok
 
 
+#: The messy scan's one CI build: within a 1 mm envelope (as the teeth and inner-mouth tests build) it
+#: took 14 s and its check 9 s, where fTetWild's default envelope took 388 s in a full CI-class run. It
+#: ties more vertices to bone (287 tendons at 361 vertices), so the default envelope's build and its whole
+#: jaw cycle are the benchmark below.
+MESSY_CI_OPTIONS = replace(SCAN_OPTIONS, envelope_m=0.001)
+
+
 @pytest.fixture(scope="module")
 def messy_scan(closed_head, tmp_path_factory):
     mesh, flipped, eyeball_faces = _messy(closed_head)
     path = tmp_path_factory.mktemp("messy") / "messy_scan.ply"
     mesh.export(path)
     surface = load_surface(path, units="m", up="z", forward="x", rest_jaw_deg=15.0)  # no --mouth: the slit
-    head = build_head(surface, SCAN_OPTIONS)
+    head = build_head(surface, MESSY_CI_OPTIONS)
     return surface, head, check_head(head), flipped, eyeball_faces
 
 
