@@ -103,6 +103,14 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
     )
 
 
+def reported(stdout: str, row: str) -> float:
+    """The number in row ``row`` of the last check table that ``head build`` or ``head check`` printed: a
+    build prints the check of every head it built, the last one being the head it wrote."""
+    values = re.findall(rf"^{re.escape(row)}\s+(-?[0-9.]+)", stdout, re.M)
+    assert values, f"no row {row!r} in:\n{stdout}"
+    return float(values[-1])
+
+
 def test_cli_build_and_check_a_coarse_head(tmp_path):
     out = tmp_path / "coarse"
     built = _cli("build", "--vertices", "150", "--rest-jaw-deg", "15", "--no-check", "--out", str(out))
@@ -144,9 +152,7 @@ def test_cli_builds_the_ict_scan_as_documented_and_it_is_stable(tmp_path):
     # default 3).
     assert built.returncode == 0, built.stdout + built.stderr
     assert "check of build" in built.stdout and built.stdout.strip().splitlines()[-1] == "OK"
-    # the report of the last build's check, the one that passed
-    sag_mm = re.findall(r"rest sag \(mm\)\s+([0-9.]+)", built.stdout)
-    assert sag_mm and float(sag_mm[-1]) < 1000 * MAX_REST_SAG_M, built.stdout
+    assert reported(built.stdout, "rest sag (mm)") < 1000 * MAX_REST_SAG_M  # the written head's check
     assert "elements inverted by the cycle" in built.stdout
     head = load_head(out)
     info = head.info

@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 import trimesh
 from scipy.spatial import ConvexHull, cKDTree
+from test_head_build import reported
 
-from mjxbite.head import MAX_REST_SAG_M, MIN_LIP_OPENING_M, check_head, load_head
+from mjxbite.head import MAX_REST_SAG_M, MIN_LIP_OPENING_M, BuiltHead, load_head
 from mjxbite.head.build import SKULL_BITS
 from mjxbite.head.convex import convex_decomposition, points_in_hulls
 from mjxbite.head.skull import SkullShape, fit_skull, head_dimensions
@@ -276,8 +277,9 @@ def test_myosim_pieces_leave_the_spoon_path_free(fitted):
 
 
 @pytest.fixture(scope="module")
-def myosim_head(myosim, tmp_path_factory):
-    """The procedural head at the paper's 342 vertices on the MyoSim skull, built through the CLI flags."""
+def myosim_build(myosim, tmp_path_factory) -> tuple[BuiltHead, str]:
+    """The procedural head at the paper's 342 vertices on the MyoSim skull, built through the CLI flags,
+    and what the build printed: the check of every head it built, the last the one it wrote."""
     out = tmp_path_factory.mktemp("myosim") / "head"
     built = subprocess.run(
         [sys.executable, "-m", "mjxbite.head", "build", "--vertices", "342", "--out", str(out)]
@@ -289,12 +291,12 @@ def myosim_head(myosim, tmp_path_factory):
     )
     assert built.returncode == 0, built.stdout + built.stderr
     assert "skull fitted: scale" in built.stdout
-    return load_head(out)
+    return load_head(out), built.stdout
 
 
 @needs_shared
-def test_myosim_head_is_skinned_to_both_bones(myosim_head):
-    head = myosim_head
+def test_myosim_head_is_skinned_to_both_bones(myosim_build):
+    head, _ = myosim_build
     info = head.info
     assert info["skull_meshes"]["n_upper_pieces"] > 4 and info["skull_meshes"]["n_mandible_pieces"] > 4
     model = head.spec().compile()
@@ -329,15 +331,19 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_head):
 
 
 @needs_shared
-def test_myosim_head_is_stable_and_the_lips_part(myosim_head):
-    c = check_head(myosim_head)
-    assert c.finite and c.warnings == {}
-    assert c.rest_sag_m < MAX_REST_SAG_M  # measured 1.7-2.9 mm at 329-355 vertices
+def test_myosim_head_is_stable_and_the_lips_part(myosim_build):
+    # Read off the build's own check of the head it wrote, not checked a second time. Its verdict OK: finite,
+    # no MuJoCo warning, no element left inside out by the jaw cycle, within the rest and lip bounds.
+    _, report = myosim_build
+    assert report.strip().splitlines()[-1] == "OK", report
+    assert (
+        reported(report, "rest sag (mm)") < 1000 * MAX_REST_SAG_M
+    )  # measured 1.7-2.9 mm at 329-355 vertices
     # The shipped head's bound. At ~150 vertices the mouth is a handful of vertices inside the cavity
     # and the MyoSim teeth sit right at it: the lips parted only 2.7-5.5 mm in seven builds; at 329-355
     # vertices 9.1-16.9 mm in three (10-13 s to build, as at 150).
-    assert c.lip_gap_open_m - c.lip_gap_closed_m > MIN_LIP_OPENING_M
-    assert c.returned_m < 0.002
+    assert reported(report, "lip opening (mm)") > 1000 * MIN_LIP_OPENING_M
+    assert reported(report, "return after cycle (mm)") < 2.0
 
 
 @needs_shared
