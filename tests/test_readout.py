@@ -8,12 +8,14 @@ on the same C MuJoCo state.
 
 from __future__ import annotations
 
+import copy
+
 import mujoco
 import numpy as np
 import pytest
 
 from mjxbite.config import default_config
-from mjxbite.engines.base import apply_inputs, mjdata_contacts, reduce_mjdata
+from mjxbite.engines.base import apply_inputs, reduce_mjdata
 from mjxbite.engines.cpu import CpuEngine
 from mjxbite.readout import REDUCED, Tissue, build_surface_map, contact_vertex_weights
 from mjxbite.scene import controls_for, scene_from_config
@@ -67,8 +69,13 @@ def deep_bite():
     return scene, plan, CpuEngine(workers=1).run(scene, plan)
 
 
-def _direct_sums(scene, plan) -> dict[str, np.ndarray]:
-    """Per step, straight from data.contact and mj_contactForce (no mjxbite readout code)."""
+#: A contact-rich step for the device test: at least this many contacts and some force in the solve.
+MID_CONTACTS = 10
+
+
+def _direct_sums(scene, plan) -> tuple[dict[str, np.ndarray], mujoco.MjData | None]:
+    """Per step, straight from data.contact and mj_contactForce (no mjxbite readout code); and a copy of
+    the state at the first step with ``MID_CONTACTS`` contacts and some force (None if there is none)."""
     model = scene.model
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
@@ -78,6 +85,7 @@ def _direct_sums(scene, plan) -> dict[str, np.ndarray]:
     out = {k: np.zeros(plan.nstep) for k in ("soft", "bone", "mean", "lip", "count")}
     f6 = np.zeros(6)
     lip_depth = scene.lip_zone_depth_m
+    mid = None
     for t in range(plan.nstep):
         apply_inputs(scene, data, controls, 0, t)
         mujoco.mj_step(model, data)
@@ -100,13 +108,22 @@ def _direct_sums(scene, plan) -> dict[str, np.ndarray]:
                 out["bone"][t] += f6[0]
         out["count"][t] = len(forces)
         out["mean"][t] = np.mean(forces) if forces else 0.0
-    return out
+        if mid is None and len(forces) >= MID_CONTACTS and data.efc_force.max() > 0.1:
+            mid = copy.copy(data)
+    return out, mid
 
 
-def test_every_contact_is_counted_and_bone_is_apart(deep_bite):
+@pytest.fixture(scope="module")
+def direct_run(deep_bite):
+    """The deep bite stepped once more on C MuJoCo, for the host sums and the device test's state."""
+    scene, plan, _ = deep_bite
+    return _direct_sums(scene, plan)
+
+
+def test_every_contact_is_counted_and_bone_is_apart(deep_bite, direct_run):
     scene, plan, result = deep_bite
     assert result.status.tolist() == [Status.OK], result.messages
-    direct = _direct_sums(scene, plan)
+    direct, _ = direct_run
     traces = {k: v[0].astype(np.float64) for k, v in result.traces.items()}
     assert direct["count"].max() > 32, "this bite must make more contacts than the old 32 slots"
     np.testing.assert_array_equal(traces["contact_count"], direct["count"])
@@ -132,20 +149,7 @@ def test_every_contact_is_counted_and_bone_is_apart(deep_bite):
     assert result.maps["vertex_impulse_n_s"][0].sum() == pytest.approx(soft_impulse, rel=1e-4)
 
 
-def _mid_contact_data(scene, plan, min_contacts: int = 10):
-    model = scene.model
-    data = mujoco.MjData(model)
-    mujoco.mj_setState(model, data, scene.initial_state(), mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    controls = controls_for(scene, plan)
-    for t in range(plan.nstep):
-        apply_inputs(scene, data, controls, 0, t)
-        mujoco.mj_step(model, data)
-        if len(mjdata_contacts(model, data).normal_n) >= min_contacts and data.efc_force.max() > 0.1:
-            return data
-    raise AssertionError("no contact-rich step in the plan")
-
-
-def test_warp_device_readout_matches_the_host(deep_bite):
+def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
     """MuJoCo Warp's readout kernels (Warp's CPU device) vs reduce_step, on the same C MuJoCo state."""
     pytest.importorskip("mujoco_warp")
     import mujoco_warp as mjw
@@ -160,9 +164,10 @@ def test_warp_device_readout_matches_the_host(deep_bite):
         sensor_addresses,
     )
 
-    scene, plan, _ = deep_bite
+    scene = deep_bite[0]
     model = scene.model
-    data = _mid_contact_data(scene, plan)
+    _, data = direct_run
+    assert data is not None, "no contact-rich step in the plan"
     want, want_load = reduce_mjdata(scene, data)
     nworld = 2
     with wp.ScopedDevice("cpu"):
