@@ -133,8 +133,9 @@ def test_cli_build_and_check_a_coarse_head(tmp_path):
 @pytest.mark.shared
 @pytest.mark.skipif(not SHARED.is_dir(), reason=f"reference assets {SHARED} are absent")
 def test_cli_builds_the_ict_scan_as_documented_and_it_is_stable(tmp_path):
-    """One ICT build (minutes of fTetWild and checks) serves the documented command, the written head and
-    the check's bounds; the ``check`` command itself is run on the shipped and the coarse head."""
+    """One ICT build (27-41 s of fTetWild and checks here, more when it rebuilds) serves the documented
+    command, the written head and the check's bounds; the ``check`` command itself is run on the shipped
+    and the coarse head."""
     # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
     surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
     assert surface.mesh.is_watertight
