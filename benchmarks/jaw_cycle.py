@@ -4,8 +4,10 @@ fTetWild's mesh differs per build, so this builds the ICT scan (as tests/test_he
 the messy procedural scan of tests/test_head_holes.py ``--builds`` times, checks each, and prints one
 line a build: vertices, ties released, elements crushed during the cycle (inside out at some step,
 upright at rest), those left inside out at the end and the largest of them, sag, lip opening, return.
-``--max-tie-compression none`` and ``--no-turn-mandible`` give the builds of before 2026-12-16. Run from
-the repository root: ``python benchmarks/jaw_cycle.py --head ict --builds 20`` (10-40 s a build here).
+``--max-tie-compression none``, ``--no-turn-mandible`` and ``--elastic-model stvk`` give the builds of
+before 2026-12-16; ``--paired`` checks each build with both elastic models (the same mesh and skinning:
+the model is only applied when the head is compiled). Run from the repository root:
+``python benchmarks/jaw_cycle.py --head ict --builds 20`` (10-40 s a build here, twice that paired).
 """
 
 from __future__ import annotations
@@ -22,7 +24,15 @@ sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 from test_head_build import ICT_MESH, ICT_MOUTH, ICT_OPTIONS  # noqa: E402
 from test_head_holes import SCAN_OPTIONS, _messy  # noqa: E402
 
-from mjxbite.head import build_head, check_head, load_surface, procedural_head  # noqa: E402
+from mjxbite.head import (  # noqa: E402
+    BuiltHead,
+    ElasticModel,
+    build_head,
+    check_head,
+    load_surface,
+    procedural_head,
+)
+from mjxbite.head.build import ELASTIC_MODEL_TEXT  # noqa: E402
 
 
 def _surface(head: str, work: Path):
@@ -36,6 +46,16 @@ def _surface(head: str, work: Path):
     return surface, SCAN_OPTIONS
 
 
+def _with_elastic_model(head: BuiltHead, model: ElasticModel) -> BuiltHead:
+    """``head`` compiled with ``model``: its MJCF's elastic-model text replaced (none for StVK)."""
+    spec = head.spec()
+    for text in [t for t in spec.texts if t.name == ELASTIC_MODEL_TEXT]:
+        spec.delete(text)
+    if model != ElasticModel.STVK:
+        spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(model))
+    return BuiltHead(spec.to_xml(), head.info)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--head", choices=["ict", "messy"], default="ict")
@@ -44,27 +64,38 @@ def main() -> None:
         "--max-tie-compression", default="options", help="a number, none, or options (the test's)"
     )
     parser.add_argument("--no-turn-mandible", action="store_true")
+    parser.add_argument(
+        "--elastic-model", choices=list(ElasticModel), default=ElasticModel.STABLE_NEO_HOOKEAN
+    )
+    parser.add_argument("--paired", action="store_true", help="check every build with both elastic models")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as work:
         surface, options = _surface(args.head, Path(work))
     if args.max_tie_compression != "options":
         ratio = None if args.max_tie_compression == "none" else float(args.max_tie_compression)
         options = replace(options, max_tie_compression=ratio)
-    options = replace(options, turn_mandible_to_rest=not args.no_turn_mandible)
-    failed = 0
+    options = replace(
+        options, turn_mandible_to_rest=not args.no_turn_mandible, elastic_model=args.elastic_model
+    )
+    models = list(ElasticModel) if args.paired else [options.elastic_model]
+    failed = dict.fromkeys(models, 0)
     for build in range(1, args.builds + 1):
         head = build_head(surface, options)
-        c = check_head(head)
-        failed += not c.ok
-        print(
-            f"build {build}: {head.info['nvertex']} vertices, {head.info.get('ties_released', 0)} ties released, "
-            f"{c.crushed_in_cycle} crushed in the cycle, {c.inverted_elements} left inverted "
-            f"(largest {1e9 * c.largest_inverted_m3:.0f} mm^3), sag {1000 * c.rest_sag_m:.1f} mm, "
-            f"lip opening {1000 * (c.lip_gap_open_m - c.lip_gap_closed_m):.1f} mm, "
-            f"returned {1000 * c.returned_m:.2f} mm: {'OK' if c.ok else 'FAIL ' + ', '.join(c.failures())}",
-            flush=True,
-        )
-    print(f"{failed} of {args.builds} builds failed the check")
+        for model in models:
+            c = check_head(_with_elastic_model(head, model))
+            failed[model] += not c.ok
+            print(
+                f"build {build} {model}: {head.info['nvertex']} vertices, "
+                f"{head.info.get('ties_released', 0)} ties released, "
+                f"{c.crushed_in_cycle} crushed in the cycle, {c.inverted_elements} left inverted "
+                f"(largest {1e9 * c.largest_inverted_m3:.0f} mm^3), sag {1000 * c.rest_sag_m:.1f} mm, "
+                f"lip opening {1000 * (c.lip_gap_open_m - c.lip_gap_closed_m):.1f} mm, "
+                f"returned {1000 * c.returned_m:.2f} mm, {c.steps_per_s:.0f} steps/s: "
+                f"{'OK' if c.ok else 'FAIL ' + ', '.join(c.failures())}",
+                flush=True,
+            )
+    for model in models:
+        print(f"{model}: {failed[model]} of {args.builds} builds failed the check")
 
 
 if __name__ == "__main__":

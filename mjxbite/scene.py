@@ -27,7 +27,7 @@ import mujoco
 import numpy as np
 
 from mjxbite.errors import Error
-from mjxbite.head.build import HEAD_BITS, SKULL_BITS, BuiltHead
+from mjxbite.head.build import HEAD_BITS, SKULL_BITS, BuiltHead, compile_model
 from mjxbite.readout import ReadoutSpec, SensorLayout, Tissue, build_surface_map
 from mjxbite.spoon import Spoon, spoon_for
 from mjxbite.trajectory import TrajectoryBatch
@@ -327,7 +327,7 @@ def readout_spec(model: mujoco.MjModel, head_info: dict, qpos: np.ndarray | None
 
 def _compile(spec: mujoco.MjSpec) -> mujoco.MjModel:
     try:
-        return spec.compile()
+        return compile_model(spec)  # with the head's elastic model, which its MJCF cannot carry
     except ValueError as exc:
         raise SceneError(f"the scene does not compile: {exc}") from exc
 

@@ -25,8 +25,19 @@ from mjxbite.head import (
     load_surface,
     procedural_head,
 )
-from mjxbite.head.build import SoftMaterial, neck_cut_normal, neck_cut_vertices
-from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetError, TetMesh
+from mjxbite.head.build import (
+    ELASTIC_MODEL_TEXT,
+    ElasticModel,
+    HeadError,
+    SoftMaterial,
+    _flexcomp_xml,
+    compile_model,
+    elastic_model_of,
+    neck_cut_normal,
+    neck_cut_vertices,
+)
+from mjxbite.head.tetra import MIN_DIHEDRAL_DEG, TetError, TetMesh, signed_volumes
+from mjxbite.scene import SceneOptions, build_scene
 
 SHARED = Path(__file__).parents[1].parent / "shared"
 ICT_MESH = SHARED / "assets" / "heads" / "ict_facekit" / "ict_head_closed_jawOpen.stl"
@@ -56,6 +67,8 @@ def test_default_head_is_the_shipped_folder(shipped):
     assert shipped.info["source"] == "procedural"
     for name in ("README.md", "LICENSE"):
         assert (SHIPPED_DEFAULT_DIR / name).is_file()
+    # built before the elastic model was a choice: StVK, and its head.json says nothing of it
+    assert elastic_model_of(shipped.spec()) == ElasticModel.STVK and "elastic_model" not in shipped.info
 
 
 def test_shipped_json_matches_xml(shipped):
@@ -96,6 +109,52 @@ def test_shipped_head_jaw_cycle_opens_the_lips_and_returns(shipped_check):
     # Its mouth corners are not crushed at any step (closing the ICT scan crushed 2-19 on every build)
     assert c.crushed_in_cycle == 0
     assert c.ok
+
+
+# --- the element energy --------------------------------------------------------------------------------
+
+
+def _one_element_inverted(model: ElasticModel | None) -> np.ndarray:
+    """One head element (20 mm, the head's material, no gravity) started with its apex pushed through
+    the opposite face to half its volume inside out: its volume over 1 s, relative to its rest volume."""
+    rest = 0.02 * np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    element = np.array([[0, 1, 2, 3]])
+    spec = mujoco.MjSpec.from_string(_flexcomp_xml(TetMesh(rest, element), SoftMaterial()))
+    spec.option.gravity = [0.0, 0.0, 0.0]
+    if model is not None:
+        spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(model))
+    compiled = compile_model(spec)
+    data = mujoco.MjData(compiled)
+    data.qpos[3 * 3 + 2] = -0.03  # the apex's z slide: from 20 mm above the base to 10 mm below it
+    volumes = []
+    for _ in range(1000):
+        mujoco.mj_step(compiled, data)
+        volumes.append(signed_volumes(data.flexvert_xpos, element)[0])
+    return np.array(volumes) / signed_volumes(rest, element)[0]
+
+
+def test_stable_neo_hookean_rights_an_element_crushed_inside_out():
+    # StVK (no text in the MJCF, as the shipped head): edge lengths only, so the element settles into its
+    # mirror image; SNH's volume term turns it back (measured over the last 0.3 s: -1.02 to -0.83, and
+    # +0.17 to +1.92, ringing about +1).
+    assert (_one_element_inverted(None)[-300:] < 0).all()
+    assert (_one_element_inverted(ElasticModel.STABLE_NEO_HOOKEAN)[-300:] > 0).all()
+
+
+def test_elastic_model_mistakes_are_named():
+    with pytest.raises(HeadError, match="unknown elastic model 'neo'"):
+        HeadOptions(elastic_model="neo")
+    assert HeadOptions(elastic_model="stvk").elastic_model is ElasticModel.STVK
+    spec = mujoco.MjSpec.from_string(
+        _flexcomp_xml(TetMesh(np.eye(4)[:, :3], np.array([[0, 1, 2, 3]])), SoftMaterial())
+    )
+    spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(ElasticModel.STABLE_NEO_HOOKEAN))
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    with pytest.raises(HeadError, match="discrete integrator only"):
+        compile_model(spec)
+    spec.texts[0].data = "neo"
+    with pytest.raises(HeadError, match="names elastic model 'neo'"):
+        compile_model(spec)
 
 
 # --- the ICT scan ----------------------------------------------------------------------------------------
@@ -153,6 +212,12 @@ def test_cli_build_and_check_a_coarse_head(tmp_path):
         assert (out / name).is_file()
     head = load_head(out)
     assert abs(head.info["nvertex"] - 150) <= VERTEX_TOLERANCE * 150
+    # a new build's element energy is SNH: said in head.json and in the MJCF, and a scene compiles with it
+    assert head.info["elastic_model"] == "stable_neo_hookean"
+    assert elastic_model_of(head.spec()) == ElasticModel.STABLE_NEO_HOOKEAN
+    scene = build_scene(head, SceneOptions())
+    assert scene.model.flex_stiffness[scene.model.flex_stiffnessadr[0] + 21] != 0  # SNH's coefficients
+    assert ELASTIC_MODEL_TEXT in scene.xml
     checked = _cli("check", str(out))
     # A 150-vertex head resolves the lips with one or two vertices and may miss the lip-opening bound:
     # here only the report is tested (exit 1 = FAIL is a valid answer); the shipped head must pass.

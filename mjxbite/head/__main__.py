@@ -5,6 +5,7 @@
                                  [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
                                  [--mass-distribution even|volume] [--envelope-mm MM]
                                  [--mouth-vertices N --mouth-radius-mm 75] [--max-tie-compression 0.5]
+                                 [--elastic-model stable_neo_hookean|stvk]
                                  [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44] [--attempts 3 | --no-check]
@@ -31,6 +32,9 @@ scanned head's thin parts (lips, ears, a neck flap) then no longer sag under an 
 times faster and with better elements than its default (~0.4 mm). ``--max-tie-compression 0.5`` frees
 the skull and mandible ties that closing the jaw would crush together (a scan modelled with the mouth
 open: its mouth corners), at some cost to the lips' opening (docs/head-model.md, "Known gaps").
+``--elastic-model`` picks the tissue's element energy: MuJoCo 4's Stable Neo-Hookean (the default) pushes
+an element that closing the jaw crushed inside out back; ``stvk`` is MuJoCo's default, with which such an
+element can stay inverted (heads built before 2026-12-16, the shipped one among them).
 
 ``build`` checks the head it built as ``check`` does and rebuilds while the check fails, at most
 ``--attempts`` builds (fTetWild's mesh differs per build); the last build is written either way, and
@@ -52,6 +56,7 @@ from mjxbite.cliargs import finite_float, nonnegative_int, positive_int
 from mjxbite.errors import handle_errors
 from mjxbite.head.build import (
     BuiltHead,
+    ElasticModel,
     HeadError,
     HeadOptions,
     SoftMaterial,
@@ -159,6 +164,13 @@ def _parser() -> argparse.ArgumentParser:
         help="release skull and mandible ties that closing the jaw would drive closer than (1 - this) of "
         "their distance, e.g. 0.5 for a scan modelled with the mouth open: fewer elements crushed, but it can "
         "free the lower lip (default: keep every tie)",
+    )
+    b.add_argument(
+        "--elastic-model",
+        default=HeadOptions().elastic_model,
+        choices=list(ElasticModel),
+        help="the tissue's element energy: stable_neo_hookean (pushes an element crushed inside out back) "
+        "or stvk (MuJoCo's default, as heads were built before 2026-12-16)",
     )
     b.add_argument(
         "--mouth-vertices",
@@ -280,6 +292,7 @@ def _build(args: argparse.Namespace) -> int:
         skull_meshes=_skull_meshes(args),
         envelope_m=None if args.envelope_mm is None else args.envelope_mm / 1000.0,
         max_tie_compression=args.max_tie_compression,
+        elastic_model=args.elastic_model,
         mouth=None
         if args.mouth_vertices is None
         else MouthRefinement(surface_vertices=args.mouth_vertices, radius_m=args.mouth_radius_mm / 1000.0),

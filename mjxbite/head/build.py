@@ -6,6 +6,7 @@ material, quality, landmarks, source hash) and ``surface.stl`` (the surface it w
 
 from __future__ import annotations
 
+import enum
 import hashlib
 import json
 import shutil
@@ -47,10 +48,12 @@ __all__ = [
     "FLEX_NAME",
     "SHIPPED_DEFAULT_DIR",
     "BuiltHead",
+    "ElasticModel",
     "HeadError",
     "HeadOptions",
     "SoftMaterial",
     "build_head",
+    "compile_model",
     "default_head",
     "load_head",
     "neck_cut_normal",
@@ -67,6 +70,28 @@ SKULL_BITS = 2
 
 class HeadError(Error, ValueError):
     """A head folder or build request that cannot be used; the message names the problem."""
+
+
+class ElasticModel(enum.StrEnum):
+    """The soft tissue's element energy (MuJoCo's ``mjsFlex.elastic3d``).
+
+    ``stvk``, Saint Venant-Kirchhoff, is MuJoCo's default: built from edge lengths, so an element's mirror
+    image is as relaxed as the element, and one that closing the jaw crushes inside out can stay so.
+    ``stable_neo_hookean`` (MuJoCo 4's experimental SNH) has a volume term that pushes an inverted element
+    back: on the ICT scan no element stayed crushed (docs/head-model.md, "Known gaps"). Both give the same
+    small-strain material (``SoftMaterial``'s Young's modulus and Poisson's ratio).
+    """
+
+    STVK = "stvk"
+    STABLE_NEO_HOOKEAN = "stable_neo_hookean"
+
+
+#: ``mjsFlex.elastic3d`` of each model.
+ELASTIC3D: dict[ElasticModel, int] = {ElasticModel.STVK: 0, ElasticModel.STABLE_NEO_HOOKEAN: 1}
+#: MJCF cannot say SNH (it is mjSpec-only, and a spec with it set cannot be written as MJCF), so the head's
+#: MJCF names its model in this custom text and ``compile_model`` applies it. A plain MuJoCo load of such
+#: a head.xml gives StVK.
+ELASTIC_MODEL_TEXT = "mjxbite_elastic_model"
 
 
 @dataclass(frozen=True)
@@ -115,6 +140,17 @@ class HeadOptions:
     #: before 2026-12-16. At 0.5 it crushed a third as many elements on the ICT scan, but freed the lower
     #: lip of one fresh build in 12 (1.5 mm of lip opening): opt-in (docs/head-model.md, "Known gaps").
     max_tie_compression: float | None = None
+    #: The element energy (``ElasticModel``): SNH for new builds; heads built before 2026-12-16, the shipped
+    #: one among them, are StVK (their head.json has no ``elastic_model``).
+    elastic_model: ElasticModel = ElasticModel.STABLE_NEO_HOOKEAN
+
+    def __post_init__(self) -> None:
+        try:
+            object.__setattr__(self, "elastic_model", ElasticModel(self.elastic_model))
+        except ValueError:
+            raise HeadError(
+                f"unknown elastic model {self.elastic_model!r}; choose one of {', '.join(ELASTIC3D)}"
+            ) from None
 
 
 @dataclass
@@ -127,7 +163,8 @@ class BuiltHead:
     tets: TetMesh | None = field(default=None, repr=False)
 
     def spec(self) -> mujoco.MjSpec:
-        """A fresh MjSpec of the head, for a scene to add a spoon and a robot to."""
+        """A fresh MjSpec of the head, for a scene to add a spoon and a robot to; compile it with
+        ``compile_model`` (the head's elastic model is not MJCF)."""
         return mujoco.MjSpec.from_string(self.xml)
 
     @property
@@ -151,6 +188,39 @@ def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
     </flexcomp>
   </worldbody>
 </mujoco>"""
+
+
+def elastic_model_of(spec: mujoco.MjSpec) -> ElasticModel:
+    """The elastic model a spec's head MJCF names (StVK where it names none, as heads built before)."""
+    text = next((t for t in spec.texts if t.name == ELASTIC_MODEL_TEXT), None)
+    if text is None:
+        return ElasticModel.STVK
+    try:
+        return ElasticModel(text.data)
+    except ValueError:
+        raise HeadError(
+            f"the head's MJCF names elastic model {text.data!r} in <custom><text name="
+            f"{ELASTIC_MODEL_TEXT!r}>; use one of {', '.join(ELASTIC3D)} or rebuild the head"
+        ) from None
+
+
+def compile_model(spec: mujoco.MjSpec) -> mujoco.MjModel:
+    """Compile a spec that holds the head, with the head's elastic model.
+
+    The model is set on a copy: a spec with SNH set cannot be written as MJCF, and scenes write theirs
+    after compiling.
+    """
+    model = elastic_model_of(spec)
+    if model == ElasticModel.STVK:
+        return spec.compile()
+    if spec.option.integrator != mujoco.mjtIntegrator.mjINT_DISCRETE:
+        raise HeadError(
+            f"the head's {model} elasticity is integrated by MuJoCo's discrete integrator only; use "
+            "integrator discrete, or rebuild the head with --elastic-model stvk"
+        )
+    compiled = spec.copy()
+    compiled.flex(FLEX_NAME).elastic3d = ELASTIC3D[model]
+    return compiled.compile()
 
 
 def neck_cut_normal(surface: trimesh.Trimesh, *, max_tilt_deg: float = 60.0) -> np.ndarray:
@@ -298,7 +368,9 @@ def build_head(
         add_bone_parts(spec, skull, str(tooth.bone), parts, collision_bits=SKULL_BITS)
     if teeth:
         say("teeth: " + ", ".join(f"part {t.part} -> {t.bone} ({len(p)} convex pieces)" for t, p in teeth))
-    final = spec.compile()
+    if options.elastic_model != ElasticModel.STVK:  # only then: a StVK head's MJCF stays as it was
+        spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(options.elastic_model))
+    final = compile_model(spec)
 
     upper, lower = _lip_vertices(tets, 0.5 * getattr(surface.cavity, "half_width_m", 0.025))
     info = {
@@ -340,6 +412,8 @@ def build_head(
     if options.max_tie_compression is not None:  # likewise
         info["max_tie_compression"] = options.max_tie_compression
         info["ties_released"] = released
+    if options.elastic_model != ElasticModel.STVK:  # likewise
+        info["elastic_model"] = str(options.elastic_model)
     if fit is not None:  # only then: a procedural head's head.json stays as it was
         info["skull_meshes"] = {
             "skull": options.skull_meshes.skull_path,

@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 import mujoco
 import numpy as np
 
-from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadOptions, build_head
+from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadOptions, build_head, compile_model
 from mjxbite.head.surface import HeadSurface
 from mjxbite.head.tetra import signed_volumes
 
@@ -115,7 +115,7 @@ def check_head(
     """Rest under gravity, close the jaw, open it fully, return to rest; measure and report."""
     import time
 
-    model = head.spec().compile()
+    model = compile_model(head.spec())
     data = mujoco.MjData(model)
     info = head.info
     adr = flex_vertex_adr(model)
