@@ -1,13 +1,14 @@
 """How often a fresh build fails the jaw cycle of ``check_head`` (docs/head-model.md, "Known gaps").
 
-fTetWild's mesh differs per build, so this builds the ICT scan (as tests/test_head_build.py does) or
-the messy procedural scan of tests/test_head_holes.py ``--builds`` times, checks each, and prints one
-line a build: vertices, ties released, elements crushed during the cycle (inside out at some step,
-upright at rest), those left inside out at the end and the largest of them, sag, lip opening, return.
-``--max-tie-compression none``, ``--no-turn-mandible`` and ``--elastic-model stvk`` give the builds of
-before 2026-12-16; ``--paired`` checks each build with both elastic models (the same mesh and skinning:
-the model is only applied when the head is compiled). Run from the repository root:
-``python benchmarks/jaw_cycle.py --head ict --builds 20`` (10-40 s a build here, twice that paired).
+fTetWild's mesh differs per build, so this builds the ICT scan (as tests/test_head_build.py does), the
+messy procedural scan of tests/test_head_holes.py or the procedural head (default options) ``--builds``
+times, checks each, and prints one line a build: vertices, ties released, elements crushed during the
+cycle (inside out at some step, upright at rest), those left inside out at the end and the largest of
+them, sag, lip opening, return, speed. ``--max-tie-compression none``, ``--no-turn-mandible`` and
+``--elastic-model stvk`` give the builds of before 2026-12-16; ``--paired`` checks each build with both
+elastic models (the same mesh and skinning: the model is only applied when the head is compiled). Run
+from the repository root: ``python benchmarks/jaw_cycle.py --head ict --builds 20`` (10-40 s a build
+here, twice that paired; the messy scan 1-2 min).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from test_head_holes import SCAN_OPTIONS, _messy  # noqa: E402
 from mjxbite.head import (  # noqa: E402
     BuiltHead,
     ElasticModel,
+    HeadOptions,
     build_head,
     check_head,
     load_surface,
@@ -40,6 +42,8 @@ def _surface(head: str, work: Path):
         return load_surface(
             ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0
         ), ICT_OPTIONS
+    if head == "procedural":
+        return procedural_head(), HeadOptions()
     mesh, _, _ = _messy(procedural_head().mesh)
     mesh.export(work / "messy_scan.ply")
     surface = load_surface(work / "messy_scan.ply", units="m", up="z", forward="x", rest_jaw_deg=15.0)
@@ -58,7 +62,7 @@ def _with_elastic_model(head: BuiltHead, model: ElasticModel) -> BuiltHead:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--head", choices=["ict", "messy"], default="ict")
+    parser.add_argument("--head", choices=["ict", "messy", "procedural"], default="ict")
     parser.add_argument("--builds", type=int, default=10)
     parser.add_argument(
         "--max-tie-compression", default="options", help="a number, none, or options (the test's)"

@@ -172,12 +172,14 @@ def test_ict_head_builds_and_is_stable():
     # Metres, Y up, face toward +Z; open mouth with a ~10 cm cavity and the jaw ~4 cm open: rest 25 deg.
     surface = load_surface(ICT_MESH, units="m", up="y", forward="z", mouth=ICT_MOUTH, rest_jaw_deg=25.0)
     assert surface.mesh.is_watertight
-    # fTetWild's mesh differs per build: of ~160 ICT builds ~15 failed the jaw cycle (closing it from 25
-    # deg crushed mouth-corner elements inside out for good, or the mandible's contacts took an
-    # upper-lip vertex), one let an ear sag 24 mm (docs/head-model.md). Every build is sound as a mesh;
-    # the check decides, and up to four builds are allowed, as `head build --attempts` does.
+    # fTetWild's mesh differs per build: of ~160 StVK ICT builds ~15 failed the jaw cycle (closing it from
+    # 25 deg crushed mouth-corner elements inside out for good, or the mandible's contacts took an
+    # upper-lip vertex), one let an ear sag 24 mm (docs/head-model.md); with the Stable Neo-Hookean
+    # energy no element stayed crushed in 20 builds. Every build is sound as a mesh; the check decides,
+    # and up to four builds are allowed, as `head build --attempts` does.
     checked = build_checked_head(surface, ICT_OPTIONS, attempts=4)
     info = checked.head.info
+    assert info["elastic_model"] == "stable_neo_hookean"
     assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
     q = info["quality"]
     assert q["n_inverted"] == 0 and q["n_degenerate"] == 0 and q["min_dihedral_deg"] >= MIN_DIHEDRAL_DEG

@@ -37,9 +37,9 @@ class HeadCheck:
     lip_gap_open_m: float
     returned_m: float  # largest vertex distance from its post-settle position after the cycle
     #: Elements the jaw cycle left inside out that were not so at rest. Closing a mouth modelled open can
-    #: crush an element at the mouth corners through itself, and it can stay so after the jaw reopens
-    #: (about one ICT build in nine): the vertex is then millimetres to centimetres from where it
-    #: belongs, with no force to return it.
+    #: crush an element at the mouth corners through itself, and under StVK it can stay so after the jaw
+    #: reopens (about one ICT build in nine): the vertex is then millimetres to centimetres from where it
+    #: belongs, with no force to return it. The Stable Neo-Hookean energy of new builds pushes it back.
     inverted_elements: int
     #: Elements inside out after the rest under gravity (a report, not a bound): a few slivers of a
     #: coarse mesh, 1-4 mm^3 where the median element is ~1400 mm^3, fold under their own weight and stay
@@ -47,8 +47,8 @@ class HeadCheck:
     inverted_at_rest: int
     #: Elements upright at rest that were inside out at some step of the jaw cycle (a report, not a
     #: bound): closing the ICT scan's jaw from 25 deg crushed 7-21 mouth-corner elements through
-    #: themselves (2-12 with its mandible turned), the shipped head none; most right themselves on
-    #: reopening, ``inverted_elements`` are those that do not.
+    #: themselves (2-12 with its mandible turned, none with the Stable Neo-Hookean energy), the shipped
+    #: head none; most right themselves on reopening, ``inverted_elements`` are those that do not.
     crushed_in_cycle: int
     #: Rest volume of the largest element the cycle left inside out (0 if none): a sliver of 1-6 mm^3 at a
     #: sharp corner, or a mouth-corner element of 100-300 mm^3 (docs/head-model.md, "Known gaps").
