@@ -216,21 +216,15 @@ def test_a_messy_open_scan_is_repaired_and_says_what_was_done(messy_scan, tmp_pa
     assert np.degrees(np.arccos(-normal[2])) == pytest.approx(20.0, abs=5.0) and normal[0] < 0
 
 
-def test_a_messy_open_scan_builds_and_passes_the_check_at_rest(messy_scan):
+def test_a_messy_open_scan_builds_and_passes_the_check(messy_scan):
     surface, head, checked, *_ = messy_scan
     assert surface.max_insertion_depth_mm >= 80.0  # the cavity is carved at the lip slit's centre
     assert head.info["quality"]["n_inverted"] == 0
     assert checked.finite and checked.warnings == {} and checked.rest_sag_m < MAX_REST_SAG_M
-    assert checked.lip_gap_open_m - checked.lip_gap_closed_m > MIN_LIP_OPENING_M
-    assert checked.lip_gap_closed_m < checked.lip_gap_rest_m < checked.lip_gap_open_m
-    # The end of the jaw cycle is a benchmark below: 5 of 13 builds of this scan ended it with two mouth-
-    # corner elements inside out (the known gap of docs/head-model.md), too often for CI.
-
-
-@pytest.mark.benchmark  # up to three builds and checks of 30-70 s each
-def test_a_messy_open_scan_passes_the_jaw_cycle_within_two_rebuilds(messy_scan):
-    surface, *_ = messy_scan
-    _, checked = _build_and_check(surface, SCAN_OPTIONS)
+    # The jaw cycle too, on one build: with StVK 5 of 13 builds (and 6 of 15 more) ended it with mouth-
+    # corner slivers inside out; the Stable Neo-Hookean energy of new builds left none in 15
+    # (docs/head-model.md, "Known gaps").
+    assert head.info["elastic_model"] == "stable_neo_hookean"
     _assert_passes_the_shipped_heads_bounds(checked)
 
 

@@ -473,7 +473,8 @@ def default_head(
     """The procedural default head.
 
     With default options this is the shipped, committed head (``assets/heads/default``), identical
-    on every machine. Other options build the procedural head once per option set and cache it under
+    on every machine; it was built before new builds took the Stable Neo-Hookean energy and is StVK
+    (its mouth corners crush no element in the jaw cycle). Other options build the procedural head once per option set and cache it under
     ``~/.cache/mjxbite`` (or ``$MJXBITE_CACHE``).
     """
     options = options or HeadOptions()
