@@ -45,6 +45,7 @@ from mjxbite.head.tetra import MouthRefinement, TetMesh, tet_quality, tetrahedra
 from mjxbite.resources import shipped_head_dir
 
 __all__ = [
+    "ELASTIC_MODEL_TEXT",
     "FLEX_NAME",
     "SHIPPED_DEFAULT_DIR",
     "BuiltHead",
@@ -55,6 +56,7 @@ __all__ = [
     "build_head",
     "compile_model",
     "default_head",
+    "elastic_model_of",
     "load_head",
     "neck_cut_normal",
     "neck_cut_vertices",
@@ -474,8 +476,8 @@ def default_head(
 
     With default options this is the shipped, committed head (``assets/heads/default``), identical
     on every machine; it was built before new builds took the Stable Neo-Hookean energy and is StVK
-    (its mouth corners crush no element in the jaw cycle). Other options build the procedural head once per option set and cache it under
-    ``~/.cache/mjxbite`` (or ``$MJXBITE_CACHE``).
+    (its mouth corners crush no element in the jaw cycle). Other options build the procedural head once
+    per option set and cache it under ``~/.cache/mjxbite`` (or ``$MJXBITE_CACHE``).
     """
     options = options or HeadOptions()
     if options == HeadOptions() and (SHIPPED_DEFAULT_DIR / "head.json").is_file():
