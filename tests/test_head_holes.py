@@ -221,9 +221,9 @@ def test_a_messy_open_scan_builds_and_passes_the_check(messy_scan):
     assert surface.max_insertion_depth_mm >= 80.0  # the cavity is carved at the lip slit's centre
     assert head.info["quality"]["n_inverted"] == 0
     assert checked.finite and checked.warnings == {} and checked.rest_sag_m < MAX_REST_SAG_M
-    # The jaw cycle too, on one build: with StVK 5 of 13 builds (and 6 of 15 more) ended it with mouth-
-    # corner slivers inside out; the Stable Neo-Hookean energy of new builds left none in 15
-    # (docs/head-model.md, "Known gaps").
+    # The jaw cycle too, on one build: with StVK 5 of 13 builds (and 4 of 17 more) ended it with mouth-
+    # corner slivers inside out; the Stable Neo-Hookean energy of new builds left none in those 17
+    # (docs/head-model.md, "Element energy").
     assert head.info["elastic_model"] == "stable_neo_hookean"
     _assert_passes_the_shipped_heads_bounds(checked)
 
