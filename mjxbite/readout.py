@@ -40,6 +40,7 @@ __all__ = [
     "contact_tissue",
     "contact_vertex_weights",
     "reduce_step",
+    "reduce_steps",
     "sensor_records",
 ]
 
@@ -205,16 +206,24 @@ def build_surface_map(
 
 
 def contact_vertex_weights(
-    point_m: np.ndarray, candidates: np.ndarray, surface: SurfaceMap, vertex_pos_m: np.ndarray
+    point_m: np.ndarray,
+    candidates: np.ndarray,
+    surface: SurfaceMap,
+    vertex_pos_m: np.ndarray,
+    step: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Surface slots (n, 3) and weights (n, 3) that contacts at ``point_m`` (n, 3) load.
 
     ``candidates`` (n, K) are each contact's triangles to search (-1 padded), ``vertex_pos_m`` the flex's
-    current vertex positions (nvert, 3). The nearest candidate (lowest index among equals) wins.
+    current vertex positions (nvert, 3), or those of several steps (nstep, nvert, 3) with ``step`` (n,)
+    each contact's step. The nearest candidate (lowest index among equals) wins.
     """
     valid = candidates >= 0
     tri = surface.triangles[np.where(valid, candidates, 0)]  # (n, K, 3)
-    a, b, c = (vertex_pos_m[tri[..., k]] for k in range(3))
+    if step is None:
+        a, b, c = (vertex_pos_m[tri[..., k]] for k in range(3))
+    else:
+        a, b, c = (vertex_pos_m[step[:, None], tri[..., k]] for k in range(3))
     e0, e1, ep = b - a, c - a, point_m[:, None, :] - a
     d00 = np.einsum("nki,nki->nk", e0, e0)
     d01 = np.einsum("nki,nki->nk", e0, e1)
@@ -242,7 +251,7 @@ def contact_tissue(contacts: StepContacts, spec: ReadoutSpec) -> np.ndarray:
 def _partner(contacts: StepContacts, spec: ReadoutSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Each contact's Tissue, the side (0/1) that is not the spoon, and whether that side is the flex."""
     geom = contacts.geom
-    spoon = np.isin(geom, spec.spoon_geoms)
+    spoon = (geom[..., None] == spec.spoon_geoms).any(axis=-1)  # np.isin costs several times more
     other = np.where(spoon[:, 0], 1, 0)
     rows = np.arange(len(geom))
     is_spoon_contact = spoon.any(axis=1) & ~spoon.all(axis=1)
@@ -272,6 +281,65 @@ def sensor_records(sensordata: np.ndarray, spec: ReadoutSpec) -> np.ndarray:
     return out
 
 
+@dataclass(frozen=True)
+class _Classified:
+    """Each contact's part in the record (arrays over the contacts)."""
+
+    normal_n: np.ndarray  # normal force of a spoon-head contact, 0 for any other
+    dist_m: np.ndarray  # distance of a spoon-head contact, 0 for any other
+    head: np.ndarray  # a spoon-head contact
+    soft: np.ndarray
+    bone: np.ndarray
+    lip: np.ndarray  # soft, in front of the lip-zone depth
+    lower_lip: np.ndarray  # lip, below the lip centre
+    loads_surface: np.ndarray  # soft, on the flex: its force goes to surface vertices
+    other: np.ndarray  # the side (0/1) that is not the spoon
+
+
+def _classify(contacts: StepContacts, spec: ReadoutSpec) -> _Classified:
+    tissue, other, on_flex = _partner(contacts, spec)
+    head = tissue != int(Tissue.NONE)
+    soft = tissue == int(Tissue.SOFT)
+    lip = soft & (contacts.pos_m[:, 0] > -spec.lip_zone_depth_m)
+    return _Classified(
+        normal_n=np.where(head, contacts.normal_n, 0.0),
+        dist_m=np.where(head, contacts.dist_m, 0.0),
+        head=head,
+        soft=soft,
+        bone=tissue == int(Tissue.BONE),
+        lip=lip,
+        lower_lip=lip & (contacts.pos_m[:, 2] < 0.0),
+        loads_surface=on_flex & soft,
+        other=other,
+    )
+
+
+def _surface_loads(
+    contacts: StepContacts,
+    classified: _Classified,
+    surface: SurfaceMap,
+    vertex_pos_m: np.ndarray,
+    step: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The contacts that load the surface (indices, m), the slots (m, 3) each loads and the loads (m, 3, N).
+
+    ``vertex_pos_m`` and ``step`` as in :func:`contact_vertex_weights`.
+    """
+    idx = np.flatnonzero(classified.loads_surface)
+    side = classified.other[idx]
+    elem = contacts.elem[idx, side]
+    vert = contacts.vert[idx, side]
+    cand = np.where(
+        (elem >= 0)[:, None],
+        surface.elem_candidates[np.clip(elem, 0, None)],
+        surface.vert_candidates[np.clip(vert, 0, None)],
+    )
+    slots, weights = contact_vertex_weights(
+        contacts.pos_m[idx], cand, surface, vertex_pos_m, None if step is None else step[idx]
+    )
+    return idx, slots, weights * classified.normal_n[idx, None]
+
+
 def reduce_step(
     contacts: StepContacts,
     sensordata: np.ndarray,
@@ -281,45 +349,130 @@ def reduce_step(
     """The step's record (``REDUCED_COLUMNS``) and per-surface-vertex load (nsurf,) in float64.
 
     ``flex_vertex_pos_m`` is the soft head's current vertex positions (nvert, 3), None without a flex.
+    The reference reduction (one step, every sum in numpy's order); :func:`reduce_steps` is the same over
+    many steps at once.
     """
     out = sensor_records(sensordata, spec)
-    tissue, other, on_flex = _partner(contacts, spec)
-    head = tissue != int(Tissue.NONE)
-    normal = np.where(head, contacts.normal_n, 0.0)
-    soft = tissue == int(Tissue.SOFT)
-    bone = tissue == int(Tissue.BONE)
-    count = int(head.sum())
-    out[REDUCED["force_sum_n"]] = normal.sum()
-    out[REDUCED["force_mean_n"]] = normal.sum() / count if count else 0.0
+    c = _classify(contacts, spec)
+    count = int(c.head.sum())
+    total = c.normal_n.sum()
+    out[REDUCED["force_sum_n"]] = total
+    out[REDUCED["force_mean_n"]] = total / count if count else 0.0
     out[REDUCED["contact_count"]] = count
-    out[REDUCED["soft_force_n"]] = normal[soft].sum()
-    out[REDUCED["soft_contact_count"]] = soft.sum()
-    out[REDUCED["bone_force_n"]] = normal[bone].sum()
-    out[REDUCED["bone_contact_count"]] = bone.sum()
-    out[REDUCED["max_contact_force_n"]] = normal.max(initial=0.0)
-    lip = soft & (contacts.pos_m[:, 0] > -spec.lip_zone_depth_m)
-    out[REDUCED["lip_force_n"]] = normal[lip].sum()
-    out[REDUCED["lower_lip_force_n"]] = normal[lip & (contacts.pos_m[:, 2] < 0.0)].sum()
-    out[REDUCED["min_contact_dist_m"]] = np.where(head, contacts.dist_m, 0.0).min(initial=0.0)
+    out[REDUCED["soft_force_n"]] = c.normal_n[c.soft].sum()
+    out[REDUCED["soft_contact_count"]] = c.soft.sum()
+    out[REDUCED["bone_force_n"]] = c.normal_n[c.bone].sum()
+    out[REDUCED["bone_contact_count"]] = c.bone.sum()
+    out[REDUCED["max_contact_force_n"]] = c.normal_n.max(initial=0.0)
+    out[REDUCED["lip_force_n"]] = c.normal_n[c.lip].sum()
+    out[REDUCED["lower_lip_force_n"]] = c.normal_n[c.lower_lip].sum()
+    out[REDUCED["min_contact_dist_m"]] = c.dist_m.min(initial=0.0)
     finite = bool(out[REDUCED["finite"]]) and np.isfinite(contacts.normal_n).all()
     surface = spec.surface
     load = np.zeros(surface.nsurf if surface is not None else 0)
-    on_flex &= soft
-    if surface is not None and flex_vertex_pos_m is not None and on_flex.any():
+    if surface is not None and flex_vertex_pos_m is not None and c.loads_surface.any():
         finite = finite and np.isfinite(flex_vertex_pos_m).all()
-        idx = np.flatnonzero(on_flex)
-        elem = contacts.elem[idx, other[idx]]
-        vert = contacts.vert[idx, other[idx]]
-        cand = np.where(
-            (elem >= 0)[:, None],
-            surface.elem_candidates[np.clip(elem, 0, None)],
-            surface.vert_candidates[np.clip(vert, 0, None)],
-        )
-        slots, weights = contact_vertex_weights(contacts.pos_m[idx], cand, surface, flex_vertex_pos_m)
-        np.add.at(load, slots.ravel(), (weights * normal[idx, None]).ravel())
+        _, slots, loads = _surface_loads(contacts, c, surface, flex_vertex_pos_m)
+        np.add.at(load, slots.ravel(), loads.ravel())
         pressure = load / surface.vertex_area_m2
         out[REDUCED["peak_vertex_load_n"]] = load.max()
         out[REDUCED["peak_pressure_kpa"]] = pressure.max() / 1000.0
         out[REDUCED["loaded_area_mm2"]] = surface.vertex_area_m2[load >= LOADED_VERTEX_MIN_N].sum() * 1e6
     out[REDUCED["finite"]] = float(finite)
+    return out, load
+
+
+#: numpy sums fewer numbers than this in order, and more pairwise, in an order that depends on how many.
+_PAIRWISE_FROM = 8
+
+
+def _step_sums(values: np.ndarray, step: np.ndarray, nstep: int) -> np.ndarray:
+    """Per-step sums (nstep,) of ``values`` grouped by their ``step`` (ascending), each bit for bit
+    ``values[step == t].sum()``: the steps with equally many values are summed as the rows of one array."""
+    count = np.bincount(step, minlength=nstep)
+    first = np.cumsum(count) - count
+    out = np.zeros(nstep)
+    for n in np.unique(count[count > 0]):
+        rows = np.flatnonzero(count == n)
+        out[rows] = values[first[rows, None] + np.arange(n)].sum(axis=1)
+    return out
+
+
+def _masked_step_sums(values: np.ndarray, masks: np.ndarray, step: np.ndarray, nstep: int) -> np.ndarray:
+    """Per-step sums (nstep, k) of ``values`` (n,) under each of ``masks`` (k, n), each bit for bit
+    ``values[mask & (step == t)].sum()``, ``step`` ascending.
+
+    A step of fewer than ``_PAIRWISE_FROM`` contacts has every sum in order, hence all of them from one
+    ``np.add.at`` (the contacts a mask leaves out add exact zeros); only a step of more is summed mask by
+    mask (:func:`_step_sums`).
+    """
+    out = np.zeros((nstep, len(masks)))
+    np.add.at(out, step, np.where(masks.T, values[:, None], 0.0))
+    count = np.bincount(step, minlength=nstep)
+    many = np.flatnonzero(count >= _PAIRWISE_FROM)
+    if many.size:
+        of_many = count[step] >= _PAIRWISE_FROM
+        for j, mask in enumerate(masks):
+            chosen = mask & of_many
+            out[many, j] = _step_sums(values[chosen], step[chosen], nstep)[many]
+    return out
+
+
+def reduce_steps(
+    contacts: StepContacts,
+    step: np.ndarray,
+    sensordata: np.ndarray,
+    spec: ReadoutSpec,
+    flex_vertex_pos_m: np.ndarray | None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`reduce_step` of ``nstep`` steps at once, bit for bit: records (nstep, ``NREDUCED``) and
+    per-surface-vertex loads (nstep, nsurf).
+
+    ``contacts`` are every contact of the steps, ``step`` (n,) the step (0 .. nstep - 1) of each, in
+    ascending order; ``sensordata`` is (nstep, nsensordata) and ``flex_vertex_pos_m`` (nstep, nvert, 3)
+    (None without a flex). One pass of numpy over every contact, for an engine that steps from Python
+    (its per-step work holds the GIL: ``mjxbite.engines.cpu``).
+    """
+    nstep = len(sensordata)
+    out = sensor_records(sensordata, spec)
+    c = _classify(contacts, spec)
+
+    def count(mask: np.ndarray) -> np.ndarray:
+        return np.bincount(step[mask], minlength=nstep)
+
+    every = np.ones_like(c.head)
+    force, soft, bone, lip, lower_lip = _masked_step_sums(
+        c.normal_n, np.stack([every, c.soft, c.bone, c.lip, c.lower_lip]), step, nstep
+    ).T
+    head = count(c.head)
+    out[:, REDUCED["force_sum_n"]] = force
+    out[:, REDUCED["force_mean_n"]] = np.divide(force, head, out=np.zeros(nstep), where=head > 0)
+    out[:, REDUCED["contact_count"]] = head
+    out[:, REDUCED["soft_force_n"]] = soft
+    out[:, REDUCED["soft_contact_count"]] = count(c.soft)
+    out[:, REDUCED["bone_force_n"]] = bone
+    out[:, REDUCED["bone_contact_count"]] = count(c.bone)
+    peak = np.zeros(nstep)
+    np.maximum.at(peak, step, c.normal_n)
+    out[:, REDUCED["max_contact_force_n"]] = peak
+    out[:, REDUCED["lip_force_n"]] = lip
+    out[:, REDUCED["lower_lip_force_n"]] = lower_lip
+    deepest = np.zeros(nstep)
+    np.minimum.at(deepest, step, c.dist_m)
+    out[:, REDUCED["min_contact_dist_m"]] = deepest
+    finite = (out[:, REDUCED["finite"]] != 0.0) & (count(~np.isfinite(contacts.normal_n)) == 0)
+    surface = spec.surface
+    load = np.zeros((nstep, surface.nsurf if surface is not None else 0))
+    if surface is not None and flex_vertex_pos_m is not None and c.loads_surface.any():
+        idx, slots, loads = _surface_loads(contacts, c, surface, flex_vertex_pos_m, step)
+        loaded = np.flatnonzero(count(c.loads_surface))
+        finite[loaded] &= np.isfinite(flex_vertex_pos_m[loaded]).all(axis=(1, 2))
+        np.add.at(load, (step[idx, None], slots), loads)
+        step_load = load[loaded]
+        out[loaded, REDUCED["peak_vertex_load_n"]] = step_load.max(axis=1)
+        out[loaded, REDUCED["peak_pressure_kpa"]] = (step_load / surface.vertex_area_m2).max(axis=1) / 1000.0
+        rows, vertices = np.nonzero(step_load >= LOADED_VERTEX_MIN_N)
+        area = _step_sums(surface.vertex_area_m2[vertices], rows, len(loaded))
+        out[loaded, REDUCED["loaded_area_mm2"]] = area * 1e6
+    out[:, REDUCED["finite"]] = finite
     return out, load

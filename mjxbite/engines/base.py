@@ -36,6 +36,7 @@ __all__ = [
     "TraceBuffer",
     "apply_inputs",
     "check_loop",
+    "contact_normal_force",
     "loop_step",
     "mjdata_contacts",
     "probe_model_warnings",
@@ -77,24 +78,31 @@ def readout_faults(reduced: np.ndarray) -> tuple[np.ndarray, list[str]]:
     return first, why
 
 
-def mjdata_contacts(model, data) -> StepContacts:
-    """Every contact of a C MuJoCo ``data`` with its normal force (as ``mj_contactForce`` gives it)."""
+def contact_normal_force(
+    model, efc_force: np.ndarray, efc_address: np.ndarray, dim: np.ndarray
+) -> np.ndarray:
+    """The normal force (as ``mj_contactForce`` gives it) of contacts in the constraint problem whose rows
+    start at ``efc_address`` (all >= 0) of ``efc_force``, their dimensions ``dim``."""
     import mujoco
 
-    con = data.contact
-    # Only contacts in the constraint problem (efc_address >= 0) carry force; every engine counts those.
-    keep = np.flatnonzero(con.efc_address[: data.ncon] >= 0)
-    adr = con.efc_address[keep]
-    dim = con.dim[keep]
-    normal = np.zeros(len(keep))
+    normal = np.zeros(len(efc_address))
     if model.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL:
         # A pyramidal contact's normal force is the sum of its 2 (dim - 1) edge forces (one row if dim 1).
         rows = np.where(dim > 1, 2 * (dim - 1), 1)
         for k in range(int(rows.max(initial=0))):
             use = k < rows
-            normal[use] += data.efc_force[adr[use] + k]
+            normal[use] += efc_force[efc_address[use] + k]
     else:
-        normal[:] = data.efc_force[adr]
+        normal[:] = efc_force[efc_address]
+    return normal
+
+
+def mjdata_contacts(model, data) -> StepContacts:
+    """Every contact of a C MuJoCo ``data`` with its normal force (as ``mj_contactForce`` gives it)."""
+    con = data.contact
+    # Only contacts in the constraint problem (efc_address >= 0) carry force; every engine counts those.
+    keep = np.flatnonzero(con.efc_address[: data.ncon] >= 0)
+    normal = contact_normal_force(model, data.efc_force, con.efc_address[keep], con.dim[keep])
     return StepContacts(
         normal_n=normal,
         dist_m=con.dist[keep],

@@ -40,14 +40,13 @@ from mjxbite.engines.base import (
     Engine,
     Progress,
     TraceBuffer,
-    apply_inputs,
     check_loop,
+    contact_normal_force,
     loop_step,
-    reduce_mjdata,
     warning_message,
 )
 from mjxbite.engines.settle import INTEGRATION, Start, start_of
-from mjxbite.readout import NREDUCED, sensor_records
+from mjxbite.readout import NREDUCED, StepContacts, reduce_steps, sensor_records
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -303,7 +302,7 @@ class _BatchedRun:
 
     def _mjdata_round(self, row: int, start: int, stop: int) -> None:
         """Step trajectory ``row`` through the round on this thread's ``MjData``, reading every contact."""
-        scene, controls, buffer = self.scene, self.controls, self.buffer
+        scene, buffer = self.scene, self.buffer
         model = scene.model
         data = getattr(self.local, "data", None)
         if data is None:
@@ -312,33 +311,104 @@ class _BatchedRun:
         mujoco.mj_setState(model, data, state, INTEGRATION)
         warnings = data.warning.number
         warnings[:] = 0  # this MjData last ran another trajectory; a failed one never continues
-        records = np.empty((1, stop - start, NREDUCED))
-        loads = (
-            None
-            if buffer.vertex_impulse is None
-            else np.empty((1, stop - start, buffer.vertex_impulse.shape[1]))
-        )
-        touched, failed = False, None
-        for t in range(start, stop):
-            apply_inputs(scene, data, controls, row, t)
+        # Comparing the counters' bytes costs a tenth of warnings.any(), and the loop holds the GIL.
+        no_warning = warnings.tobytes()
+        inputs = self._inputs(np.array([row]), start, stop)[0]
+        spec = int(self.control_spec)
+        log = _RoundLog(scene, stop - start)
+        failed = None
+        for k in range(stop - start):
+            mujoco.mj_setState(model, data, inputs[k], spec)
             mujoco.mj_step(model, data)
-            touched |= data.ncon > 0
-            records[0, t - start], load = reduce_mjdata(scene, data)
-            if loads is not None:
-                loads[0, t - start] = load
-            if warnings.any():
-                failed = t
+            log.record(data, k)
+            if warnings.tobytes() != no_warning:
+                failed = start + k
                 break
         end = stop if failed is None else failed + 1
+        records, loads = log.reduce(end - start)
         rows = np.array([row])
         with self.lock:
-            buffer.add(rows, start, records[:, : end - start])
-            if loads is not None:
-                buffer.add_vertex_load(rows, start, loads[:, : end - start])
+            buffer.add(rows, start, records[None])
+            if buffer.vertex_impulse is not None:
+                buffer.add_vertex_load(rows, start, loads[None])
             if failed is not None:
                 buffer.fail(row, failed, Status.WARNING, warning_message(warnings, failed))
         if failed is not None:
             self.stopped[row] = True
             return
         mujoco.mj_getState(model, data, state, INTEGRATION)
-        self.in_batch[row] = not touched
+        self.in_batch[row] = not log.touched
+
+
+class _RoundLog:
+    """What an MjData round keeps of each step: the sensors, the flex's vertex positions and the raw
+    contacts, copied step by step and reduced once after the round (:func:`mjxbite.readout.reduce_steps`),
+    so that the Python work of a step, which holds the GIL while the other threads step, stays small."""
+
+    #: The ``data.contact`` fields kept, with their shape per contact and dtype.
+    CONTACT_FIELDS = {
+        "efc_address": ((), np.int32),
+        "dim": ((), np.int32),
+        "dist": ((), np.float64),
+        "pos": ((3,), np.float64),
+        "geom": ((2,), np.int32),
+    }
+    #: Kept too where the model has a flex (without one every contact's flex side is -1).
+    FLEX_FIELDS = {"flex": ((2,), np.int32), "elem": ((2,), np.int32), "vert": ((2,), np.int32)}
+
+    def __init__(self, scene: Scene, nstep: int) -> None:
+        model = scene.model
+        self.model, self.readout = model, scene.readout
+        self.sensordata = np.empty((nstep, model.nsensordata))
+        self.nvert = int(model.flex_vertnum[0]) if model.nflex else 0
+        loads = model.nflex and scene.readout.surface is not None
+        self.vertex_pos = np.empty((nstep, self.nvert, 3)) if loads else None
+        kept = {**self.CONTACT_FIELDS, **(self.FLEX_FIELDS if model.nflex else {})}
+        # Each field's parts start with an empty array of its shape, so a round without contacts concatenates.
+        self.fields = {name: [np.zeros((0, *shape), dtype)] for name, (shape, dtype) in kept.items()}
+        self.efc_force = [np.zeros(0)]
+        self.steps: list[int] = []  # the steps with contacts ...
+        self.ncon: list[int] = []  # ... and how many each had
+
+    @property
+    def touched(self) -> bool:
+        """Whether any step of the round had a contact."""
+        return bool(self.steps)
+
+    def record(self, data: mujoco.MjData, k: int) -> None:
+        """Keep step ``k`` of the round (``data`` just stepped)."""
+        self.sensordata[k] = data.sensordata
+        if self.vertex_pos is not None:
+            self.vertex_pos[k] = data.flexvert_xpos[: self.nvert]
+        if data.ncon:
+            con = data.contact
+            for name, parts in self.fields.items():
+                parts.append(getattr(con, name).copy())
+            self.efc_force.append(data.efc_force.copy())
+            self.steps.append(k)
+            self.ncon.append(data.ncon)
+
+    def reduce(self, nstep: int) -> tuple[np.ndarray, np.ndarray]:
+        """The records (nstep, ``NREDUCED``) and per-vertex loads (nstep, nsurf) of the round's first
+        ``nstep`` steps, all recorded."""
+        raw = {name: np.concatenate(parts) for name, parts in self.fields.items()}
+        nefc = np.array([len(force) for force in self.efc_force[1:]], dtype=np.int64)
+        # each contact's rows in the round's efc_force: its address in its step's rows, after earlier steps'
+        address = raw["efc_address"] + np.repeat(np.cumsum(nefc) - nefc, self.ncon)
+        keep = np.flatnonzero(raw["efc_address"] >= 0)
+        normal = contact_normal_force(
+            self.model, np.concatenate(self.efc_force), address[keep], raw["dim"][keep]
+        )
+        no_flex = np.full((len(keep), 2), -1, dtype=np.int32)
+        contacts = StepContacts(
+            normal_n=normal,
+            dist_m=raw["dist"][keep],
+            pos_m=raw["pos"][keep],
+            geom=raw["geom"][keep],
+            flex=raw["flex"][keep] if "flex" in raw else no_flex,
+            elem=raw["elem"][keep] if "elem" in raw else no_flex,
+            vert=raw["vert"][keep] if "vert" in raw else no_flex,
+        )
+        step = np.repeat(np.array(self.steps, dtype=np.int64), self.ncon)[keep]
+        positions = None if self.vertex_pos is None else self.vertex_pos[:nstep]
+        return reduce_steps(contacts, step, self.sensordata[:nstep], self.readout, positions)
