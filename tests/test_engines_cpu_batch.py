@@ -3,7 +3,7 @@
 ``batch`` steps contact-free rounds in ``mujoco.batch`` and re-runs a round that touched the head on an
 ``MjData``; ``per_step`` is the engine as it was, every step from Python. Traces must agree bit for bit
 (same physics, same readout); the impulse maps sum the same per-step loads in other groups (a round of
-``ROUND_STEPS`` instead of a chunk of ``CHUNK_STEPS``), so they agree to rounding.
+``round_steps`` instead of a chunk of ``CHUNK_STEPS``), so they agree to rounding.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mjxbite.engines.cpu import ROUND_STEPS, CpuEngine, CpuStepping
+from mjxbite.engines.cpu import CpuEngine, CpuStepping, round_steps
 from mjxbite.scene import SceneOptions, build_scene
 from mjxbite.schema import Status
 from mjxbite.trajectory import SHORT_TIMING, BiteParameters, plan_batch
@@ -50,9 +50,11 @@ def test_whole_rigid_bites_agree_bit_for_bit(rigid, head):
     batched, per_step = both(rigid, plan)
     assert batched.status.tolist() == [Status.OK, Status.OK]
     contact = batched.traces["contact_count"] > 0
-    # Contact starts and ends inside the bite: both paths and both switches run.
-    assert contact.any(axis=1).all() and not contact[:, : ROUND_STEPS * 2].any()
-    assert not contact[:, -ROUND_STEPS * 2 :].any()
+    # Contact starts and ends inside the bite: both paths and both switches run (bite 0 returns to the
+    # batch after a contact-free round on MjData).
+    steps = round_steps(rigid.model)
+    assert contact.any(axis=1).all() and not contact[:, : steps * 2].any()
+    assert not contact[0, -steps * 2 :].any()
     assert "batch" in batched.device and "per_step" in per_step.device
     assert_same(batched, per_step)
 
@@ -63,16 +65,17 @@ def test_soft_head_onset_agrees_and_maps_to_rounding(head):
     plan = plan_batch(BITES, SHORT_TIMING, DT).select(nstep=420)
     batched, per_step = both(scene, plan)
     contact = batched.traces["contact_count"] > 0
-    assert contact[0].sum() > ROUND_STEPS and not contact[1].any()
+    assert contact[0].sum() > round_steps(scene.model) and not contact[1].any()
     assert (batched.maps["vertex_impulse_n_s"][0] > 0).any()
     assert_same(batched, per_step)
 
 
 def test_warning_in_a_batch_round_labels_the_trajectory_and_step(rigid):
     """A NaN ctrl (mjWARN_BADCTRL) in a contact-free round: the batch stops exactly that simulation."""
-    plan = plan_batch(BITES, SHORT_TIMING, DT).select(nstep=3 * ROUND_STEPS)
+    steps = round_steps(rigid.model)
+    plan = plan_batch(BITES, SHORT_TIMING, DT).select(nstep=3 * steps)
     plan.jaw_target_rad = plan.jaw_target_rad.copy()
-    bad = ROUND_STEPS + 17
+    bad = steps + 17
     plan.jaw_target_rad[1, bad] = np.nan  # C MuJoCo warns, zeroes every ctrl and goes on
     batched, per_step = both(rigid, plan)
     assert not batched.traces["contact_count"].any()  # every step ran in the batch
@@ -84,8 +87,8 @@ def test_warning_in_a_batch_round_labels_the_trajectory_and_step(rigid):
 
 
 def test_a_last_round_of_one_step_runs(rigid):
-    """A plan of ``k * ROUND_STEPS + 1`` steps ends in a batch round of one step (it once raised)."""
-    plan = plan_batch(BITES, SHORT_TIMING, DT).select(nstep=2 * ROUND_STEPS + 1)
+    """A plan of ``k * round_steps + 1`` steps ends in a batch round of one step (it once raised)."""
+    plan = plan_batch(BITES, SHORT_TIMING, DT).select(nstep=2 * round_steps(rigid.model) + 1)
     batched, per_step = both(rigid, plan)
     assert batched.status.tolist() == [Status.OK, Status.OK]
     assert_same(batched, per_step)

@@ -3,14 +3,15 @@
 Two ways of stepping the same trajectories, bit for bit the same physics (:class:`CpuStepping`):
 
 - ``batch`` (open-loop plans): ``mujoco.batch.Batch``, MuJoCo 4's persistent thread pool over many
-  simulations of one model, steps every trajectory in rounds of ``ROUND_STEPS`` with the inputs of the
-  whole round given at once, in C, off the GIL. Each trajectory's state (``mjSTATE_INTEGRATION``, the
+  simulations of one model, steps every trajectory in rounds (:func:`round_steps`) with the inputs of
+  the whole round given at once, in C, off the GIL. Each trajectory's state (``mjSTATE_INTEGRATION``, the
   warmstart included) stays in the batch between rounds. A round records the sensors and the contact
   count of every step; a trajectory without a contact in the round is reduced from its sensors alone,
   all steps at once (:func:`mjxbite.readout.sensor_records`). A trajectory that touched the head in the
   round goes back to the round's start and runs it again step by step on an ``MjData``, where every
-  contact is read (``data.contact`` has no batched view); it stays on that path until a whole round
-  passes without a contact. ``mujoco.rollout`` is not used: its state output has no warmstart, so a
+  contact is read (``data.contact`` has no batched view): a step only copies its raw contacts, and the
+  round is reduced at once after it (:func:`mjxbite.readout.reduce_steps`), so that little of a step's
+  time holds the GIL. It stays on that path until a whole round passes without a contact. ``mujoco.rollout`` is not used: its state output has no warmstart, so a
   chunked rollout could not continue a trajectory bit for bit.
 - ``per_step``: a thread pool runs one trajectory per task on its own ``MjData`` (``mj_step`` releases
   the GIL, the readout between steps holds it). Closed-loop and force-limited plans always run this way:
@@ -52,14 +53,18 @@ from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
 from mjxbite.types import Batch
 
-__all__ = ["CHUNK_STEPS", "ROUND_STEPS", "CpuEngine", "CpuStepping"]
+__all__ = ["CHUNK_STEPS", "RIGID_ROUND_STEPS", "ROUND_STEPS", "CpuEngine", "CpuStepping", "round_steps"]
 
 #: Steps simulated between two reductions of the readout on the per-step path (bounds memory per worker).
 CHUNK_STEPS = 500
-#: Steps of one round of the batched path: a trajectory that touches the head re-runs at most this many
-#: steps (measured: one re-run per bite, 2.3% of the steps of two SHORT_TIMING bites), and each round is
-#: one call into the batch.
+#: Steps of one round of the batched path on a model with a flex: a trajectory that touches the head
+#: re-runs at most this many steps (measured: one re-run per bite, 2.3% of the steps of two SHORT_TIMING
+#: bites), and each round is one call into the batch.
 ROUND_STEPS = 50
+#: The same without a flex (the rigid tier): its steps take microseconds, not milliseconds, so a round's
+#: Python (the inputs, the records, the reduction of the contacts: ~0.5 ms) is spread over more of them;
+#: the extra steps a touching trajectory re-runs or steps on an ``MjData`` cost little at that speed.
+RIGID_ROUND_STEPS = 200
 
 _TIME = mujoco.mjtState.mjSTATE_TIME
 
@@ -69,6 +74,12 @@ def _windows(first: int, nstep: int, size: int) -> list[tuple[int, int]]:
     at ``first`` (after a shared settle): the same windows, hence the same sums, whatever came before."""
     edges = [first, *range((first // size + 1) * size, nstep, size), nstep]
     return [(a, b) for a, b in zip(edges[:-1], edges[1:], strict=True) if a < b]
+
+
+def round_steps(model: mujoco.MjModel) -> int:
+    """Steps of one round of the batched path on ``model``: ``ROUND_STEPS``, or ``RIGID_ROUND_STEPS``
+    without a flex."""
+    return ROUND_STEPS if model.nflex else RIGID_ROUND_STEPS
 
 
 class CpuStepping(enum.StrEnum):
@@ -200,7 +211,7 @@ class CpuEngine(Engine):
 
 
 class _BatchedRun:
-    """One open-loop batch on ``mujoco.batch`` (see the module docstring): rounds of ``ROUND_STEPS``."""
+    """One open-loop batch on ``mujoco.batch`` (see the module docstring): rounds of :func:`round_steps`."""
 
     def __init__(
         self,
@@ -231,7 +242,7 @@ class _BatchedRun:
     def run(self) -> None:
         nstep = self.controls.nstep
         with ThreadPoolExecutor(max_workers=self.workers) as pool:
-            for start, stop in _windows(self.first, nstep, ROUND_STEPS):
+            for start, stop in _windows(self.first, nstep, round_steps(self.scene.model)):
                 live = ~self.stopped
                 # The MjData rounds run on the pool while the batch steps the others (it releases the GIL),
                 # so that a trajectory in contact never leaves a core idle.
