@@ -4,7 +4,8 @@ Every engine hands this stage *every* spoon-head contact of a step (C MuJoCo's `
 contact arrays, MuJoCo Warp's contact pool on the device), so nothing is capped: the paper's f_t, the
 summed forces, the lip force and the penetration check all see every contact. This module is the host
 reference; MuJoCo Warp computes the same record on the device (``mjxbite.engines.warp_kernels``, held to
-:func:`reduce_step` by a parity test) and MJX-JAX in JAX (same formulas).
+:func:`reduce_step` by a parity test) and MJX-JAX in JAX (same formulas); :func:`reduce_steps` is
+:func:`reduce_step` over many steps at once, bit for bit (the cpu engine's rounds on an ``MjData``).
 
 Each contact is classed by what the spoon touches (:class:`Tissue`): the soft head (a flex, or a rigid
 tier's tissue proxy geoms) or bone (the skull and mandible geoms). Soft-tissue contact forces are also

@@ -372,7 +372,7 @@ class _RoundLog:
         self.model, self.readout = model, scene.readout
         self.sensordata = np.empty((nstep, model.nsensordata))
         self.nvert = int(model.flex_vertnum[0]) if model.nflex else 0
-        loads = model.nflex and scene.readout.surface is not None
+        loads = model.nflex > 0 and scene.readout.surface is not None
         self.vertex_pos = np.empty((nstep, self.nvert, 3)) if loads else None
         kept = {**self.CONTACT_FIELDS, **(self.FLEX_FIELDS if model.nflex else {})}
         # Each field's parts start with an empty array of its shape, so a round without contacts concatenates.
