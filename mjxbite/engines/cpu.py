@@ -8,11 +8,13 @@ Two ways of stepping the same trajectories, bit for bit the same physics (:class
   warmstart included) stays in the batch between rounds. A round records the sensors and the contact
   count of every step; a trajectory without a contact in the round is reduced from its sensors alone,
   all steps at once (:func:`mjxbite.readout.sensor_records`). A trajectory that touched the head in the
-  round goes back to the round's start and runs it again step by step on an ``MjData``, where every
-  contact is read (``data.contact`` has no batched view): a step only copies its raw contacts, and the
-  round is reduced at once after it (:func:`mjxbite.readout.reduce_steps`), so that little of a step's
-  time holds the GIL. It stays on that path until a whole round passes without a contact. ``mujoco.rollout`` is not used: its state output has no warmstart, so a
-  chunked rollout could not continue a trajectory bit for bit.
+  round goes back to the round's start, steps again in the batch up to its first contact, and runs the
+  rest of the round step by step on an ``MjData``, where every contact is read (``data.contact`` has no
+  batched view): a step only copies its raw contacts, and the round is reduced at once after it
+  (:func:`mjxbite.readout.reduce_steps`), so that little of a step's time holds the GIL. It goes back to
+  the batch after a round whose last ``ROUND_STEPS`` steps had no contact. ``mujoco.rollout`` is not
+  used: its state output has no warmstart, so a chunked rollout could not continue a trajectory bit for
+  bit.
 - ``per_step``: a thread pool runs one trajectory per task on its own ``MjData`` (``mj_step`` releases
   the GIL, the readout between steps holds it). Closed-loop and force-limited plans always run this way:
   their inputs depend on the previous step's record (``bite_loop``).
@@ -236,6 +238,8 @@ class _BatchedRun:
         # Whether a trajectory steps in the batch (no contact in its last round) or on an MjData.
         self.in_batch = np.ones(controls.batch_size, dtype=bool)
         self.stopped = np.zeros(controls.batch_size, dtype=bool)  # failed: steps no more
+        # The sensordata of the steps before a round's first contact, by trajectory, for its MjData round.
+        self.contact_free_start: dict[int, np.ndarray] = {}
         self.local = threading.local()
         self.lock = threading.Lock()  # the trace buffer is written from the MjData rounds' threads
 
@@ -276,21 +280,35 @@ class _BatchedRun:
 
     def _batch_round(self, rows: np.ndarray, start: int, stop: int) -> np.ndarray:
         """Step ``rows`` through the round in the batch and keep those without a contact; returns the others,
-        set back to the round's start for an MjData round."""
+        set back to the step before their first contact for an MjData round."""
         if not rows.size:
             return rows
         batch, buffer = self.batch, self.buffer
         saved = batch.state[rows].copy()
         warnings_before = batch.warning[rows, :, 1].copy()
+        control = self._inputs(rows, start, stop)
         out = batch.rollout(
             stop - start,
-            control=self._inputs(rows, start, stop),
+            control=control,
             control_spec=int(self.control_spec),
             record=("sensordata", "ncon", _TIME),
             ids=rows,
         )
         touched = out["ncon"].any(axis=1)
-        batch.state[rows[touched]] = saved[touched]
+        for k in np.flatnonzero(touched):
+            # It steps again in the batch up to its first contact (no warning before it: the batch would
+            # have stopped it there), and its MjData round starts at that step with the records up to it.
+            row, first = int(rows[k]), int(np.argmax(out["ncon"][k] > 0))
+            batch.state[row] = saved[k]
+            if first:
+                batch.rollout(
+                    first,
+                    control=control[k : k + 1, :first],
+                    control_spec=int(self.control_spec),
+                    record=(_TIME,),
+                    ids=np.array([row]),
+                )
+            self.contact_free_start[row] = out["sensordata"][k, :first].copy()
         self.in_batch[rows[touched]] = False
         free = ~touched
         records = sensor_records(out["sensordata"][free], self.scene.readout)
@@ -327,8 +345,11 @@ class _BatchedRun:
         inputs = self._inputs(np.array([row]), start, stop)[0]
         spec = int(self.control_spec)
         log = _RoundLog(scene, stop - start)
+        # A trajectory that touched the head in this round's batch call stepped there up to its contact.
+        contact_free = self.contact_free_start.pop(row, np.zeros((0, model.nsensordata)))
+        log.sensordata[: len(contact_free)] = contact_free
         failed = None
-        for k in range(stop - start):
+        for k in range(len(contact_free), stop - start):
             mujoco.mj_setState(model, data, inputs[k], spec)
             mujoco.mj_step(model, data)
             log.record(data, k)
@@ -348,7 +369,9 @@ class _BatchedRun:
             self.stopped[row] = True
             return
         mujoco.mj_getState(model, data, state, INTEGRATION)
-        self.in_batch[row] = not log.touched
+        # Back to the batch after ROUND_STEPS steps without contact (a whole round of a model with a flex):
+        # a trajectory that touches again soon costs the batch a round it steps again, less than an MjData's.
+        self.in_batch[row] = not log.contact_in_last(ROUND_STEPS)
 
 
 class _RoundLog:
@@ -381,10 +404,9 @@ class _RoundLog:
         self.steps: list[int] = []  # the steps with contacts ...
         self.ncon: list[int] = []  # ... and how many each had
 
-    @property
-    def touched(self) -> bool:
-        """Whether any step of the round had a contact."""
-        return bool(self.steps)
+    def contact_in_last(self, nstep: int) -> bool:
+        """Whether any of the round's last ``nstep`` steps had a contact."""
+        return bool(self.steps) and self.steps[-1] >= len(self.sensordata) - nstep
 
     def record(self, data: mujoco.MjData, k: int) -> None:
         """Keep step ``k`` of the round (``data`` just stepped)."""
