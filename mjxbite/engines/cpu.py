@@ -8,9 +8,9 @@ Two ways of stepping the same trajectories, bit for bit the same physics (:class
   warmstart included) stays in the batch between rounds. A round records the sensors and the contact
   count of every step; a trajectory without a contact in the round is reduced from its sensors alone,
   all steps at once (:func:`mjxbite.readout.sensor_records`). A trajectory that touched the head in the
-  round goes back to the round's start, steps again in the batch up to its first contact, and runs the
-  rest of the round step by step on an ``MjData``, where every contact is read (``data.contact`` has no
-  batched view): a step only copies its raw contacts, and the round is reduced at once after it
+  round goes back to the round's start and runs it again step by step on an ``MjData``, where every
+  contact is read (``data.contact`` has no batched view; the steps before its first contact keep the
+  batch's records): a step only copies its raw contacts, and the round is reduced at once after it
   (:func:`mjxbite.readout.reduce_steps`), so that little of a step's time holds the GIL. It goes back to
   the batch after a round whose last ``ROUND_STEPS`` steps had no contact. ``mujoco.rollout`` is not
   used: its state output has no warmstart, so a chunked rollout could not continue a trajectory bit for
@@ -280,36 +280,26 @@ class _BatchedRun:
 
     def _batch_round(self, rows: np.ndarray, start: int, stop: int) -> np.ndarray:
         """Step ``rows`` through the round in the batch and keep those without a contact; returns the others,
-        set back to the step before their first contact for an MjData round."""
+        set back to the round's start for an MjData round."""
         if not rows.size:
             return rows
         batch, buffer = self.batch, self.buffer
         saved = batch.state[rows].copy()
         warnings_before = batch.warning[rows, :, 1].copy()
-        control = self._inputs(rows, start, stop)
         out = batch.rollout(
             stop - start,
-            control=control,
+            control=self._inputs(rows, start, stop),
             control_spec=int(self.control_spec),
             record=("sensordata", "ncon", _TIME),
             ids=rows,
         )
         touched = out["ncon"].any(axis=1)
-        for k in np.flatnonzero(touched):
-            # It steps again in the batch up to its first contact (no warning before it: the batch would
-            # have stopped it there), and its MjData round starts at that step with the records up to it.
-            row, first = int(rows[k]), int(np.argmax(out["ncon"][k] > 0))
-            batch.state[row] = saved[k]
-            if first:
-                batch.rollout(
-                    first,
-                    control=control[k : k + 1, :first],
-                    control_spec=int(self.control_spec),
-                    record=(_TIME,),
-                    ids=np.array([row]),
-                )
-            self.contact_free_start[row] = out["sensordata"][k, :first].copy()
+        batch.state[rows[touched]] = saved[touched]
         self.in_batch[rows[touched]] = False
+        for k in np.flatnonzero(touched):
+            # Its MjData round takes the records of the steps before its first contact from here.
+            first = int(np.argmax(out["ncon"][k] > 0))
+            self.contact_free_start[int(rows[k])] = out["sensordata"][k, :first].copy()
         free = ~touched
         records = sensor_records(out["sensordata"][free], self.scene.readout)
         warned = (batch.warning[rows[free], :, 1] > warnings_before[free]).any(axis=1)
@@ -345,14 +335,16 @@ class _BatchedRun:
         inputs = self._inputs(np.array([row]), start, stop)[0]
         spec = int(self.control_spec)
         log = _RoundLog(scene, stop - start)
-        # A trajectory that touched the head in this round's batch call stepped there up to its contact.
+        # A trajectory that touched the head in this round's batch call has the records of the steps before
+        # its first contact from there: they are stepped again, not read.
         contact_free = self.contact_free_start.pop(row, np.zeros((0, model.nsensordata)))
         log.sensordata[: len(contact_free)] = contact_free
         failed = None
-        for k in range(len(contact_free), stop - start):
+        for k in range(stop - start):
             mujoco.mj_setState(model, data, inputs[k], spec)
             mujoco.mj_step(model, data)
-            log.record(data, k)
+            if k >= len(contact_free):
+                log.record(data, k)
             if warnings.tobytes() != no_warning:
                 failed = start + k
                 break
