@@ -51,7 +51,7 @@ def test_whole_rigid_bites_agree_bit_for_bit(rigid, head):
     assert batched.status.tolist() == [Status.OK, Status.OK]
     contact = batched.traces["contact_count"] > 0
     # Contact starts and ends inside the bite: both paths and both switches run (bite 0 returns to the
-    # batch after a contact-free round on MjData).
+    # batch after a round that ends contact-free on MjData).
     steps = round_steps(rigid.model)
     assert contact.any(axis=1).all() and not contact[:, : steps * 2].any()
     assert not contact[0, -steps * 2 :].any()
