@@ -3,15 +3,18 @@
 Two ways of stepping the same trajectories, bit for bit the same physics (:class:`CpuStepping`):
 
 - ``batch`` (open-loop plans): ``mujoco.batch.Batch``, MuJoCo 4's persistent thread pool over many
-  simulations of one model, steps every trajectory in rounds of ``ROUND_STEPS`` with the inputs of the
-  whole round given at once, in C, off the GIL. Each trajectory's state (``mjSTATE_INTEGRATION``, the
+  simulations of one model, steps every trajectory in rounds (:func:`round_steps`) with the inputs of
+  the whole round given at once, in C, off the GIL. Each trajectory's state (``mjSTATE_INTEGRATION``, the
   warmstart included) stays in the batch between rounds. A round records the sensors and the contact
   count of every step; a trajectory without a contact in the round is reduced from its sensors alone,
   all steps at once (:func:`mjxbite.readout.sensor_records`). A trajectory that touched the head in the
   round goes back to the round's start and runs it again step by step on an ``MjData``, where every
-  contact is read (``data.contact`` has no batched view); it stays on that path until a whole round
-  passes without a contact. ``mujoco.rollout`` is not used: its state output has no warmstart, so a
-  chunked rollout could not continue a trajectory bit for bit.
+  contact is read (``data.contact`` has no batched view; the steps before its first contact keep the
+  batch's records): a step only copies its raw contacts, and the round is reduced at once after it
+  (:func:`mjxbite.readout.reduce_steps`), so that little of a step's time holds the GIL. It goes back to
+  the batch after a round whose last ``ROUND_STEPS`` steps had no contact. ``mujoco.rollout`` is not
+  used: its state output has no warmstart, so a chunked rollout could not continue a trajectory bit for
+  bit.
 - ``per_step``: a thread pool runs one trajectory per task on its own ``MjData`` (``mj_step`` releases
   the GIL, the readout between steps holds it). Closed-loop and force-limited plans always run this way:
   their inputs depend on the previous step's record (``bite_loop``).
@@ -40,27 +43,30 @@ from mjxbite.engines.base import (
     Engine,
     Progress,
     TraceBuffer,
-    apply_inputs,
     check_loop,
+    contact_normal_force,
     loop_step,
-    reduce_mjdata,
     warning_message,
 )
 from mjxbite.engines.settle import INTEGRATION, Start, start_of
-from mjxbite.readout import NREDUCED, sensor_records
+from mjxbite.readout import NREDUCED, StepContacts, reduce_steps, sensor_records
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
 from mjxbite.types import Batch
 
-__all__ = ["CHUNK_STEPS", "ROUND_STEPS", "CpuEngine", "CpuStepping"]
+__all__ = ["CHUNK_STEPS", "RIGID_ROUND_STEPS", "ROUND_STEPS", "CpuEngine", "CpuStepping", "round_steps"]
 
 #: Steps simulated between two reductions of the readout on the per-step path (bounds memory per worker).
 CHUNK_STEPS = 500
-#: Steps of one round of the batched path: a trajectory that touches the head re-runs at most this many
-#: steps (measured: one re-run per bite, 2.3% of the steps of two SHORT_TIMING bites), and each round is
-#: one call into the batch.
+#: Steps of one round of the batched path on a model with a flex: a trajectory that touches the head
+#: re-runs at most this many steps (measured: one re-run per bite, 2.3% of the steps of two SHORT_TIMING
+#: bites), and each round is one call into the batch.
 ROUND_STEPS = 50
+#: The same without a flex (the rigid tier): its steps take microseconds, not milliseconds, so a round's
+#: Python (the inputs, the records, the reduction of the contacts: ~0.5 ms) is spread over more of them;
+#: the extra steps a touching trajectory re-runs or steps on an ``MjData`` cost little at that speed.
+RIGID_ROUND_STEPS = 200
 
 _TIME = mujoco.mjtState.mjSTATE_TIME
 
@@ -70,6 +76,12 @@ def _windows(first: int, nstep: int, size: int) -> list[tuple[int, int]]:
     at ``first`` (after a shared settle): the same windows, hence the same sums, whatever came before."""
     edges = [first, *range((first // size + 1) * size, nstep, size), nstep]
     return [(a, b) for a, b in zip(edges[:-1], edges[1:], strict=True) if a < b]
+
+
+def round_steps(model: mujoco.MjModel) -> int:
+    """Steps of one round of the batched path on ``model``: ``ROUND_STEPS``, or ``RIGID_ROUND_STEPS``
+    without a flex."""
+    return ROUND_STEPS if model.nflex else RIGID_ROUND_STEPS
 
 
 class CpuStepping(enum.StrEnum):
@@ -201,7 +213,7 @@ class CpuEngine(Engine):
 
 
 class _BatchedRun:
-    """One open-loop batch on ``mujoco.batch`` (see the module docstring): rounds of ``ROUND_STEPS``."""
+    """One open-loop batch on ``mujoco.batch`` (see the module docstring): rounds of :func:`round_steps`."""
 
     def __init__(
         self,
@@ -226,13 +238,15 @@ class _BatchedRun:
         # Whether a trajectory steps in the batch (no contact in its last round) or on an MjData.
         self.in_batch = np.ones(controls.batch_size, dtype=bool)
         self.stopped = np.zeros(controls.batch_size, dtype=bool)  # failed: steps no more
+        # The sensordata of the steps before a round's first contact, by trajectory, for its MjData round.
+        self.contact_free_start: dict[int, np.ndarray] = {}
         self.local = threading.local()
         self.lock = threading.Lock()  # the trace buffer is written from the MjData rounds' threads
 
     def run(self) -> None:
         nstep = self.controls.nstep
         with ThreadPoolExecutor(max_workers=self.workers) as pool:
-            for start, stop in _windows(self.first, nstep, ROUND_STEPS):
+            for start, stop in _windows(self.first, nstep, round_steps(self.scene.model)):
                 live = ~self.stopped
                 # The MjData rounds run on the pool while the batch steps the others (it releases the GIL),
                 # so that a trajectory in contact never leaves a core idle.
@@ -282,6 +296,10 @@ class _BatchedRun:
         touched = out["ncon"].any(axis=1)
         batch.state[rows[touched]] = saved[touched]
         self.in_batch[rows[touched]] = False
+        for k in np.flatnonzero(touched):
+            # Its MjData round takes the records of the steps before its first contact from here.
+            first = int(np.argmax(out["ncon"][k] > 0))
+            self.contact_free_start[int(rows[k])] = out["sensordata"][k, :first].copy()
         free = ~touched
         records = sensor_records(out["sensordata"][free], self.scene.readout)
         warned = (batch.warning[rows[free], :, 1] > warnings_before[free]).any(axis=1)
@@ -303,7 +321,7 @@ class _BatchedRun:
 
     def _mjdata_round(self, row: int, start: int, stop: int) -> None:
         """Step trajectory ``row`` through the round on this thread's ``MjData``, reading every contact."""
-        scene, controls, buffer = self.scene, self.controls, self.buffer
+        scene, buffer = self.scene, self.buffer
         model = scene.model
         data = getattr(self.local, "data", None)
         if data is None:
@@ -312,33 +330,110 @@ class _BatchedRun:
         mujoco.mj_setState(model, data, state, INTEGRATION)
         warnings = data.warning.number
         warnings[:] = 0  # this MjData last ran another trajectory; a failed one never continues
-        records = np.empty((1, stop - start, NREDUCED))
-        loads = (
-            None
-            if buffer.vertex_impulse is None
-            else np.empty((1, stop - start, buffer.vertex_impulse.shape[1]))
-        )
-        touched, failed = False, None
-        for t in range(start, stop):
-            apply_inputs(scene, data, controls, row, t)
+        # Comparing the counters' bytes costs a tenth of warnings.any(), and the loop holds the GIL.
+        no_warning = warnings.tobytes()
+        inputs = self._inputs(np.array([row]), start, stop)[0]
+        spec = int(self.control_spec)
+        log = _RoundLog(scene, stop - start)
+        # A trajectory that touched the head in this round's batch call has the records of the steps before
+        # its first contact from there: they are stepped again, not read.
+        contact_free = self.contact_free_start.pop(row, np.zeros((0, model.nsensordata)))
+        log.sensordata[: len(contact_free)] = contact_free
+        failed = None
+        for k in range(stop - start):
+            mujoco.mj_setState(model, data, inputs[k], spec)
             mujoco.mj_step(model, data)
-            touched |= data.ncon > 0
-            records[0, t - start], load = reduce_mjdata(scene, data)
-            if loads is not None:
-                loads[0, t - start] = load
-            if warnings.any():
-                failed = t
+            if k >= len(contact_free):
+                log.record(data, k)
+            if warnings.tobytes() != no_warning:
+                failed = start + k
                 break
         end = stop if failed is None else failed + 1
+        records, loads = log.reduce(end - start)
         rows = np.array([row])
         with self.lock:
-            buffer.add(rows, start, records[:, : end - start])
-            if loads is not None:
-                buffer.add_vertex_load(rows, start, loads[:, : end - start])
+            buffer.add(rows, start, records[None])
+            if buffer.vertex_impulse is not None:
+                buffer.add_vertex_load(rows, start, loads[None])
             if failed is not None:
                 buffer.fail(row, failed, Status.WARNING, warning_message(warnings, failed))
         if failed is not None:
             self.stopped[row] = True
             return
         mujoco.mj_getState(model, data, state, INTEGRATION)
-        self.in_batch[row] = not touched
+        # Back to the batch after ROUND_STEPS steps without contact (a whole round of a model with a flex):
+        # a trajectory that touches again soon costs the batch a round it steps again, less than an MjData's.
+        self.in_batch[row] = not log.contact_in_last(ROUND_STEPS)
+
+
+class _RoundLog:
+    """What an MjData round keeps of each step: the sensors, the flex's vertex positions and the raw
+    contacts, copied step by step and reduced once after the round (:func:`mjxbite.readout.reduce_steps`),
+    so that the Python work of a step, which holds the GIL while the other threads step, stays small."""
+
+    #: The ``data.contact`` fields kept, with their shape per contact and dtype.
+    CONTACT_FIELDS = {
+        "efc_address": ((), np.int32),
+        "dim": ((), np.int32),
+        "dist": ((), np.float64),
+        "pos": ((3,), np.float64),
+        "geom": ((2,), np.int32),
+    }
+    #: Kept too where the model has a flex (without one every contact's flex side is -1).
+    FLEX_FIELDS = {"flex": ((2,), np.int32), "elem": ((2,), np.int32), "vert": ((2,), np.int32)}
+
+    def __init__(self, scene: Scene, nstep: int) -> None:
+        model = scene.model
+        self.model, self.readout = model, scene.readout
+        self.sensordata = np.empty((nstep, model.nsensordata))
+        self.nvert = int(model.flex_vertnum[0]) if model.nflex else 0
+        loads = model.nflex > 0 and scene.readout.surface is not None
+        self.vertex_pos = np.empty((nstep, self.nvert, 3)) if loads else None
+        kept = {**self.CONTACT_FIELDS, **(self.FLEX_FIELDS if model.nflex else {})}
+        # Each field's parts start with an empty array of its shape, so a round without contacts concatenates.
+        self.fields = {name: [np.zeros((0, *shape), dtype)] for name, (shape, dtype) in kept.items()}
+        self.efc_force = [np.zeros(0)]
+        self.steps: list[int] = []  # the steps with contacts ...
+        self.ncon: list[int] = []  # ... and how many each had
+
+    def contact_in_last(self, nstep: int) -> bool:
+        """Whether any of the round's last ``nstep`` steps had a contact."""
+        return bool(self.steps) and self.steps[-1] >= len(self.sensordata) - nstep
+
+    def record(self, data: mujoco.MjData, k: int) -> None:
+        """Keep step ``k`` of the round (``data`` just stepped)."""
+        self.sensordata[k] = data.sensordata
+        if self.vertex_pos is not None:
+            self.vertex_pos[k] = data.flexvert_xpos[: self.nvert]
+        if data.ncon:
+            con = data.contact
+            for name, parts in self.fields.items():
+                parts.append(getattr(con, name).copy())
+            self.efc_force.append(data.efc_force.copy())
+            self.steps.append(k)
+            self.ncon.append(data.ncon)
+
+    def reduce(self, nstep: int) -> tuple[np.ndarray, np.ndarray]:
+        """The records (nstep, ``NREDUCED``) and per-vertex loads (nstep, nsurf) of the round's first
+        ``nstep`` steps, all recorded."""
+        raw = {name: np.concatenate(parts) for name, parts in self.fields.items()}
+        nefc = np.array([len(force) for force in self.efc_force[1:]], dtype=np.int64)
+        # each contact's rows in the round's efc_force: its address in its step's rows, after earlier steps'
+        address = raw["efc_address"] + np.repeat(np.cumsum(nefc) - nefc, self.ncon)
+        keep = np.flatnonzero(raw["efc_address"] >= 0)
+        normal = contact_normal_force(
+            self.model, np.concatenate(self.efc_force), address[keep], raw["dim"][keep]
+        )
+        no_flex = np.full((len(keep), 2), -1, dtype=np.int32)
+        contacts = StepContacts(
+            normal_n=normal,
+            dist_m=raw["dist"][keep],
+            pos_m=raw["pos"][keep],
+            geom=raw["geom"][keep],
+            flex=raw["flex"][keep] if "flex" in raw else no_flex,
+            elem=raw["elem"][keep] if "elem" in raw else no_flex,
+            vert=raw["vert"][keep] if "vert" in raw else no_flex,
+        )
+        step = np.repeat(np.array(self.steps, dtype=np.int64), self.ncon)[keep]
+        positions = None if self.vertex_pos is None else self.vertex_pos[:nstep]
+        return reduce_steps(contacts, step, self.sensordata[:nstep], self.readout, positions)
