@@ -15,7 +15,7 @@ traces up to the failing step and zeros after it; the rest of the batch carries 
 from __future__ import annotations
 
 import abc
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
@@ -36,7 +36,10 @@ __all__ = [
     "TraceBuffer",
     "apply_inputs",
     "check_loop",
+    "CONTACT_FIELDS",
+    "FLEX_CONTACT_FIELDS",
     "contact_normal_force",
+    "contacts_in_problem",
     "loop_step",
     "mjdata_contacts",
     "probe_model_warnings",
@@ -97,21 +100,49 @@ def contact_normal_force(
     return normal
 
 
+#: The ``MjData.contact`` fields a readout needs, with their shape per contact and dtype; the flex ones
+#: only where the model has a flex (without one every contact's flex side is -1).
+CONTACT_FIELDS: dict[str, tuple[tuple[int, ...], type]] = {
+    "efc_address": ((), np.int32),
+    "dim": ((), np.int32),
+    "dist": ((), np.float64),
+    "pos": ((3,), np.float64),
+    "geom": ((2,), np.int32),
+}
+FLEX_CONTACT_FIELDS: dict[str, tuple[tuple[int, ...], type]] = {
+    "flex": ((2,), np.int32),
+    "elem": ((2,), np.int32),
+    "vert": ((2,), np.int32),
+}
+
+
+def contacts_in_problem(
+    model, fields: Mapping[str, np.ndarray], efc_force: np.ndarray, row_start: np.ndarray | None = None
+) -> StepContacts:
+    """The contacts of ``fields`` (``CONTACT_FIELDS``, and ``FLEX_CONTACT_FIELDS`` where present: arrays
+    over contacts) that are in the constraint problem, with their normal force (as ``mj_contactForce``
+    gives it). ``row_start``: each contact's first row in ``efc_force`` where that is not its
+    ``efc_address`` (the contacts of several steps, their rows concatenated)."""
+    # Only contacts in the constraint problem (efc_address >= 0) carry force; every engine counts those.
+    keep = np.flatnonzero(fields["efc_address"] >= 0)
+    start = fields["efc_address"] if row_start is None else row_start
+    normal = contact_normal_force(model, efc_force, start[keep], fields["dim"][keep])
+    no_flex = np.full((len(keep), 2), -1, dtype=np.int32)
+    flex = {name: fields[name][keep] if name in fields else no_flex for name in FLEX_CONTACT_FIELDS}
+    return StepContacts(
+        normal_n=normal,
+        dist_m=fields["dist"][keep],
+        pos_m=fields["pos"][keep],
+        geom=fields["geom"][keep],
+        **flex,
+    )
+
+
 def mjdata_contacts(model, data) -> StepContacts:
     """Every contact of a C MuJoCo ``data`` with its normal force (as ``mj_contactForce`` gives it)."""
     con = data.contact
-    # Only contacts in the constraint problem (efc_address >= 0) carry force; every engine counts those.
-    keep = np.flatnonzero(con.efc_address[: data.ncon] >= 0)
-    normal = contact_normal_force(model, data.efc_force, con.efc_address[keep], con.dim[keep])
-    return StepContacts(
-        normal_n=normal,
-        dist_m=con.dist[keep],
-        pos_m=con.pos[keep],
-        geom=con.geom[keep],
-        flex=con.flex[keep],
-        elem=con.elem[keep],
-        vert=con.vert[keep],
-    )
+    fields = {name: getattr(con, name)[: data.ncon] for name in (*CONTACT_FIELDS, *FLEX_CONTACT_FIELDS)}
+    return contacts_in_problem(model, fields, data.efc_force)
 
 
 def reduce_mjdata(scene: Scene, data) -> tuple[np.ndarray, np.ndarray]:

@@ -40,16 +40,18 @@ import numpy as np
 
 from mjxbite.engines import bite_loop
 from mjxbite.engines.base import (
+    CONTACT_FIELDS,
+    FLEX_CONTACT_FIELDS,
     Engine,
     Progress,
     TraceBuffer,
     check_loop,
-    contact_normal_force,
+    contacts_in_problem,
     loop_step,
     warning_message,
 )
 from mjxbite.engines.settle import INTEGRATION, Start, start_of
-from mjxbite.readout import NREDUCED, StepContacts, reduce_steps, sensor_records
+from mjxbite.readout import NREDUCED, reduce_steps, sensor_records
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -371,17 +373,6 @@ class _RoundLog:
     contacts, copied step by step and reduced once after the round (:func:`mjxbite.readout.reduce_steps`),
     so that the Python work of a step, which holds the GIL while the other threads step, stays small."""
 
-    #: The ``data.contact`` fields kept, with their shape per contact and dtype.
-    CONTACT_FIELDS = {
-        "efc_address": ((), np.int32),
-        "dim": ((), np.int32),
-        "dist": ((), np.float64),
-        "pos": ((3,), np.float64),
-        "geom": ((2,), np.int32),
-    }
-    #: Kept too where the model has a flex (without one every contact's flex side is -1).
-    FLEX_FIELDS = {"flex": ((2,), np.int32), "elem": ((2,), np.int32), "vert": ((2,), np.int32)}
-
     def __init__(self, scene: Scene, nstep: int) -> None:
         model = scene.model
         self.model, self.readout = model, scene.readout
@@ -389,7 +380,7 @@ class _RoundLog:
         self.nvert = int(model.flex_vertnum[0]) if model.nflex else 0
         loads = model.nflex > 0 and scene.readout.surface is not None
         self.vertex_pos = np.empty((nstep, self.nvert, 3)) if loads else None
-        kept = {**self.CONTACT_FIELDS, **(self.FLEX_FIELDS if model.nflex else {})}
+        kept = {**CONTACT_FIELDS, **(FLEX_CONTACT_FIELDS if model.nflex else {})}
         # Each field's parts start with an empty array of its shape, so a round without contacts concatenates.
         self.fields = {name: [np.zeros((0, *shape), dtype)] for name, (shape, dtype) in kept.items()}
         self.efc_force = [np.zeros(0)]
@@ -420,20 +411,8 @@ class _RoundLog:
         nefc = np.array([len(force) for force in self.efc_force[1:]], dtype=np.int64)
         # each contact's rows in the round's efc_force: its address in its step's rows, after earlier steps'
         address = raw["efc_address"] + np.repeat(np.cumsum(nefc) - nefc, self.ncon)
+        contacts = contacts_in_problem(self.model, raw, np.concatenate(self.efc_force), address)
         keep = np.flatnonzero(raw["efc_address"] >= 0)
-        normal = contact_normal_force(
-            self.model, np.concatenate(self.efc_force), address[keep], raw["dim"][keep]
-        )
-        no_flex = np.full((len(keep), 2), -1, dtype=np.int32)
-        contacts = StepContacts(
-            normal_n=normal,
-            dist_m=raw["dist"][keep],
-            pos_m=raw["pos"][keep],
-            geom=raw["geom"][keep],
-            flex=raw["flex"][keep] if "flex" in raw else no_flex,
-            elem=raw["elem"][keep] if "elem" in raw else no_flex,
-            vert=raw["vert"][keep] if "vert" in raw else no_flex,
-        )
         step = np.repeat(np.array(self.steps, dtype=np.int64), self.ncon)[keep]
         positions = None if self.vertex_pos is None else self.vertex_pos[:nstep]
         return reduce_steps(contacts, step, self.sensordata[:nstep], self.readout, positions)
