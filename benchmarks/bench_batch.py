@@ -84,6 +84,13 @@ def _scene(args: argparse.Namespace, tier: str, solver: tuple[int, float]):
     return cfg, scene_from_config(cfg)
 
 
+def _grid_plan(cfg, scene, dt: float, count: int | None = None) -> TrajectoryBatch:
+    """The full-factorial grid's first ``count`` points (None: all), planned at ``cfg``'s timing on
+    ``scene``: the trajectories every benchmark here runs."""
+    points = load_config("sweeps/full_factorial.toml").points()[:count]
+    return plan_batch(points, cfg.timing.to_timing(), dt, max_insertion_depth_mm=scene.max_insertion_depth_mm)
+
+
 def _row(tier, engine, batch, plan, res, **extra) -> dict:
     ws = float(plan.length.sum()) / res.run_s  # planned steps: DONE padding does not count
     return {
@@ -109,16 +116,10 @@ def run(args: argparse.Namespace) -> dict:
         "rows": [],
     }
     cores = os.cpu_count() or 1
-    points = load_config("sweeps/full_factorial.toml").points()
     for tier in args.tier:
         # The reference: C MuJoCo float64 at the reference solver budget, whatever the setting under test.
         cfg, ref_scene = _scene(args, tier, args.reference_solver)
-        full = plan_batch(
-            points,
-            cfg.timing.to_timing(),
-            args.dt,
-            max_insertion_depth_mm=ref_scene.max_insertion_depth_mm,
-        )
+        full = _grid_plan(cfg, ref_scene, args.dt)
         window = None if args.whole else args.steps
         ref_plan = full.select(np.arange(args.reference), window)
         ref_metrics = _metrics(make_engine("cpu", workers=0).run(ref_scene, ref_plan), ref_plan, ref_scene)
@@ -129,7 +130,7 @@ def run(args: argparse.Namespace) -> dict:
             for threads in sorted({1, cores}):
                 # One trajectory per thread: C MuJoCo's rate per thread does not depend on the batch.
                 cpu_batch = args.cpu_batch or threads
-                plan = full.select(np.arange(cpu_batch) % len(points), window)
+                plan = full.select(np.arange(cpu_batch) % full.batch_size, window)
                 res = make_engine("cpu", workers=threads).run(scene, plan)
                 row = _row(
                     tier, f"cpu x{threads}", cpu_batch, plan, res, iterations=solver[0], tolerance=solver[1]
@@ -157,7 +158,7 @@ def run(args: argparse.Namespace) -> dict:
                     args.batch_sizes, args.warp_worlds if engine_name == "warp" else [0]
                 ):
                     engine = make_engine(engine_name, **({"worlds": worlds} if engine_name == "warp" else {}))
-                    plan = full.select(np.arange(batch) % len(points), window)
+                    plan = full.select(np.arange(batch) % full.batch_size, window)
                     res = engine.run(scene, plan)
                     if res.run_s == 0.0:  # the engine refused the model (e.g. C MuJoCo warns at t = 0)
                         print(f"{tier:6s} {setting:>8s} {engine_name}: not run ({res.messages[0]})")

@@ -20,25 +20,17 @@ import sys
 import time
 
 import numpy as np
-from bench_batch import _scene
+from bench_batch import _grid_plan, _scene
 
-from mjxbite.config import load_config
 from mjxbite.engines.cpu import CpuEngine, CpuStepping
-from mjxbite.trajectory import plan_batch
 
 
 def run(args: argparse.Namespace) -> dict:
     cores = os.cpu_count() or 1
-    points = load_config("sweeps/full_factorial.toml").points()
     results: dict = {"machine": platform.node(), "cpu_count": cores, "args": vars(args), "rows": []}
     for tier in args.tier:
         cfg, scene = _scene(args, tier, (args.iterations, 1e-8))
-        full = plan_batch(
-            points[:cores],
-            cfg.timing.to_timing(),
-            args.dt,
-            max_insertion_depth_mm=scene.max_insertion_depth_mm,
-        )
+        full = _grid_plan(cfg, scene, args.dt, cores)
         for stepping in CpuStepping:
             rates: dict[int, list[float]] = {1: [], cores: []}
             for _ in range(args.repeats):

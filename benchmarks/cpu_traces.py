@@ -16,24 +16,16 @@ import argparse
 import sys
 
 import numpy as np
-from bench_batch import _scene
+from bench_batch import _grid_plan, _scene
 
-from mjxbite.config import load_config
 from mjxbite.engines.cpu import CpuEngine
-from mjxbite.trajectory import plan_batch
 
 
 def dump(args: argparse.Namespace) -> None:
-    points = load_config("sweeps/full_factorial.toml").points()
     arrays: dict[str, np.ndarray] = {}
     for tier, count, steps in (("rigid", 4, None), ("mocap", 2, args.soft_steps)):
         cfg, scene = _scene(args, tier, (args.iterations, 1e-8))
-        plan = plan_batch(
-            points[:count],
-            cfg.timing.to_timing(),
-            args.dt,
-            max_insertion_depth_mm=scene.max_insertion_depth_mm,
-        ).select(np.arange(count), steps)
+        plan = _grid_plan(cfg, scene, args.dt, count).select(np.arange(count), steps)
         result = CpuEngine(workers=2).run(scene, plan)
         arrays[f"{tier}/status"] = result.status
         arrays.update({f"{tier}/{name}": values for name, values in result.traces.items()})
