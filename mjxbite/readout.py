@@ -18,6 +18,11 @@ Summed per vertex this is the per-vertex load (N); over the vertex's rest area, 
 A scene has at most one flex (the head), so element and vertex ids are the flex's own. Imports numpy
 only: the scene builds the tables (:class:`SurfaceMap`, :class:`ReadoutSpec`) from a
 compiled model.
+
+A scene without a flex can also reduce its contacts in C: one MuJoCo contact sensor per head geom
+(:class:`ContactSensors`) lists each of that geom's spoon contacts in ``sensordata``, which a batched C
+rollout records like any sensor, and :func:`contact_sensor_records` reduces those slots to the same
+record (a step whose contacts do not fit the slots is flagged, for the engine to read it whole).
 """
 
 from __future__ import annotations
@@ -28,6 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = [
+    "CONTACT_SLOT_FIELDS",
+    "CONTACT_SLOT_WIDTH",
     "LOADED_VERTEX_MIN_N",
     "NREDUCED",
     "REDUCED",
@@ -37,7 +44,9 @@ __all__ = [
     "StepContacts",
     "SurfaceMap",
     "Tissue",
+    "ContactSensors",
     "build_surface_map",
+    "contact_sensor_records",
     "contact_tissue",
     "contact_vertex_weights",
     "reduce_step",
@@ -132,6 +141,36 @@ class ReadoutSpec:
     spoon_geoms: np.ndarray  # (nspoon,) int32
     lip_zone_depth_m: float
     surface: SurfaceMap | None
+
+
+#: What a contact sensor's slot holds, in MuJoCo's order: the matched count, the force in the contact
+#: frame (normal first), the distance and the position.
+CONTACT_SLOT_FIELDS: tuple[str, ...] = ("found", "force", "dist", "pos")
+#: sensordata values of one slot: found 1, force 3, dist 1, pos 3.
+CONTACT_SLOT_WIDTH = 8
+_SLOT_FOUND, _SLOT_NORMAL, _SLOT_DIST, _SLOT_X, _SLOT_Z = 0, 1, 4, 5, 7
+
+
+@dataclass(frozen=True)
+class ContactSensors:
+    """Contact sensors, one per head geom, each listing up to ``slots`` of the geom's spoon contacts.
+
+    Only for a scene without a flex: a sensor names no flex element, so it cannot give vertex loads.
+    """
+
+    first_adr: int  # the first sensor's address in sensordata; the others follow it, ``dim`` apart
+    tissue: np.ndarray  # (nsensor,) int8: the Tissue of each sensor's head geom
+    slots: int
+
+    @property
+    def dim(self) -> int:
+        """sensordata values of one sensor."""
+        return self.slots * CONTACT_SLOT_WIDTH
+
+    def blocks(self, sensordata: np.ndarray) -> np.ndarray:
+        """The slots of ``sensordata`` (..., nsensordata) as a view (..., nsensor, slots, width)."""
+        span = sensordata[..., self.first_adr : self.first_adr + len(self.tissue) * self.dim]
+        return span.reshape(*span.shape[:-1], len(self.tissue), self.slots, CONTACT_SLOT_WIDTH)
 
 
 @dataclass(frozen=True)
@@ -280,6 +319,69 @@ def sensor_records(sensordata: np.ndarray, spec: ReadoutSpec) -> np.ndarray:
     out[..., REDUCED["kinetic_energy_j"]] = sensordata[..., s.kinetic_adr]
     out[..., REDUCED["finite"]] = np.isfinite(sensordata).all(axis=-1)
     return out
+
+
+def contact_sensor_records(
+    sensordata: np.ndarray, spec: ReadoutSpec, sensors: ContactSensors
+) -> tuple[np.ndarray, np.ndarray]:
+    """Records (..., ``NREDUCED``) from sensordata (..., nsensordata) that holds ``sensors``, and whether
+    every contact of each step fit its sensor's slots (...,) bool.
+
+    The record :func:`reduce_step` gives the same step, but for the order of the sums (per geom here, in
+    ``data.contact``'s order there: they agree to rounding). Where a step does not fit, a sensor found more
+    contacts than it lists and the step's contact columns miss some: read that step whole instead. Any
+    leading shape, so an engine reduces a whole round of recorded steps at once.
+    """
+    # The sensor columns alone decide "finite" here: a state gone NaN reaches the spoon's position and the
+    # kinetic energy, and a contact step checks its listed forces.
+    out = sensor_records(sensordata[..., : spec.sensors.nsensordata], spec)
+    blocks = sensors.blocks(sensordata)
+    found = blocks[..., 0, _SLOT_FOUND]  # (..., nsensor): each sensor's every match, listed or not
+    fits = (found <= sensors.slots).all(axis=-1)
+    flat = out.reshape(-1, NREDUCED)
+    _add_contact_slots(flat, blocks.reshape(-1, *blocks.shape[-3:]), spec, sensors)
+    return flat.reshape(out.shape), fits
+
+
+def _add_contact_slots(
+    out: np.ndarray, blocks: np.ndarray, spec: ReadoutSpec, sensors: ContactSensors
+) -> None:
+    """Fill the contact columns of ``out`` (n, ``NREDUCED``), the sensor records of n steps, from their
+    sensors' slots ``blocks`` (n, nsensor, slots, width), those of the sensors that found a contact only
+    (most steps touch nothing, and a touching step few geoms)."""
+    step, sensor = np.nonzero(blocks[:, :, 0, _SLOT_FOUND] > 0)
+    if not step.size:
+        return
+    slot = blocks[step, sensor]  # (m, slots, width)
+    valid = np.arange(sensors.slots) < slot[:, :1, _SLOT_FOUND]
+    normal = np.where(valid, slot[..., _SLOT_NORMAL], 0.0)
+    soft = (sensors.tissue[sensor] == int(Tissue.SOFT))[:, None]
+    lip = soft & (slot[..., _SLOT_X] > -spec.lip_zone_depth_m)
+    n = len(out)
+
+    def per_step(values: np.ndarray) -> np.ndarray:
+        return np.bincount(step, weights=values.sum(axis=1), minlength=n)
+
+    count = per_step(valid)
+    total = per_step(normal)
+    out[:, REDUCED["force_sum_n"]] = total
+    out[:, REDUCED["force_mean_n"]] = np.divide(total, count, out=np.zeros(n), where=count > 0)
+    out[:, REDUCED["contact_count"]] = count
+    out[:, REDUCED["soft_force_n"]] = per_step(np.where(soft, normal, 0.0))
+    out[:, REDUCED["soft_contact_count"]] = per_step(valid & soft)
+    bone = (sensors.tissue[sensor] == int(Tissue.BONE))[:, None]
+    out[:, REDUCED["bone_force_n"]] = per_step(np.where(bone, normal, 0.0))
+    out[:, REDUCED["bone_contact_count"]] = per_step(valid & bone)
+    peak = np.zeros(n)
+    np.maximum.at(peak, step, normal.max(axis=1))
+    out[:, REDUCED["max_contact_force_n"]] = peak
+    out[:, REDUCED["lip_force_n"]] = per_step(np.where(lip, normal, 0.0))
+    out[:, REDUCED["lower_lip_force_n"]] = per_step(np.where(lip & (slot[..., _SLOT_Z] < 0.0), normal, 0.0))
+    deepest = np.zeros(n)
+    np.minimum.at(deepest, step, np.where(valid, slot[..., _SLOT_DIST], 0.0).min(axis=1))
+    out[:, REDUCED["min_contact_dist_m"]] = deepest
+    infinite = np.bincount(step, weights=~np.isfinite(normal).all(axis=1), minlength=n) > 0
+    out[infinite, REDUCED["finite"]] = 0.0
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,9 @@
 
 The head sits with its mouth frame at the world origin (world = mouth frame), so trajectories written in
 the mouth frame drive every head. Every trajectory of a grid differs only through per-step arrays
-(``ctrl``, ``mocap_pos``, ``mocap_quat``): a tier compiles once per sweep.
+(``ctrl``, ``mocap_pos``, ``mocap_quat``): a tier compiles once per sweep. A scene without a flex also
+compiles a twin of its model with one contact sensor per head geom (:class:`ContactSensorModel`), the
+same physics with the spoon's contacts reduced in C, for the C engine's batched rollouts.
 
 Only the spoon makes contacts: the flex and the skull never touch each other after skinning, arm geoms
 collide with nothing, so every contact the engines see is a spoon-head contact.
@@ -28,7 +30,15 @@ import numpy as np
 
 from mjxbite.errors import Error
 from mjxbite.head.build import HEAD_BITS, SKULL_BITS, BuiltHead, compile_model
-from mjxbite.readout import ReadoutSpec, SensorLayout, Tissue, build_surface_map
+from mjxbite.readout import (
+    CONTACT_SLOT_FIELDS,
+    CONTACT_SLOT_WIDTH,
+    ContactSensors,
+    ReadoutSpec,
+    SensorLayout,
+    Tissue,
+    build_surface_map,
+)
 from mjxbite.spoon import Spoon, spoon_for
 from mjxbite.trajectory import TrajectoryBatch
 from mjxbite.types import ForceLimit, Integrator, Solver, resolve_integrator, values
@@ -37,7 +47,9 @@ if TYPE_CHECKING:
     from mjxbite.config import SweepConfig
 
 __all__ = [
+    "CONTACT_SENSOR_SLOTS",
     "TIERS",
+    "ContactSensorModel",
     "Controls",
     "JawTorqueLaw",
     "controls_for",
@@ -48,6 +60,7 @@ __all__ = [
     "SceneError",
     "SceneOptions",
     "build_scene",
+    "contact_sensor_model",
 ]
 
 SPOON_BODY = "spoon"
@@ -65,6 +78,19 @@ ARM_BASE_POS = (0.42, 0.0, -0.30)
 
 class SceneError(Error, ValueError):
     """A scene that cannot be built from the given head and options."""
+
+
+@dataclass(frozen=True)
+class ContactSensorModel:
+    """A scene's model with a contact sensor per head geom after its own sensors
+    (:class:`mjxbite.readout.ContactSensors`): the same physics bit for bit, a longer ``sensordata``.
+
+    A batched C rollout records the spoon's contacts there, reduced in C, so that no step of a bite needs
+    Python (``mjxbite.engines.cpu``).
+    """
+
+    model: mujoco.MjModel
+    sensors: ContactSensors
 
 
 @dataclass(frozen=True)
@@ -130,6 +156,7 @@ class Scene:
     readout: ReadoutSpec | None = None
     head_xml: str = ""  # the head it was built from (with head_info: enough to build it again elsewhere)
     jaw_law: JawTorqueLaw | None = None  # closed-loop bite scenes; None: the jaw is a position servo
+    contact_sensor_model: ContactSensorModel | None = None  # scenes without a flex
 
     @property
     def has_flex(self) -> bool:
@@ -216,10 +243,55 @@ def _add_sensors(spec: mujoco.MjSpec, options: SceneOptions, has_jaw: bool) -> N
 
 
 _CONDATA = ("found", "force", "torque", "dist", "pos", "normal", "tangent")
+_REDUCE_NONE = 0  # a contact sensor lists its matches in data.contact's order
 
 
 def _contact_dataspec(*names: str) -> int:
     return sum(1 << _CONDATA.index(n) for n in names)
+
+
+#: Contacts each head geom's contact sensor lists (:func:`contact_sensor_model`). A step with more is read
+#: whole from ``data.contact``; the default rigid head has at most 6 a geom (alpha 110 deg, d 100 mm).
+CONTACT_SENSOR_SLOTS = 8
+
+
+def contact_sensor_model(
+    spec: mujoco.MjSpec, model: mujoco.MjModel, readout: ReadoutSpec, slots: int = CONTACT_SENSOR_SLOTS
+) -> ContactSensorModel | None:
+    """:class:`ContactSensorModel` of the scene compiled from ``spec`` as ``model`` (``spec`` is not changed).
+
+    None where the model has a flex (a sensor names no flex element, so no vertex loads), or a head geom
+    without a name (a sensor refers to it by name) or with a contact ``gap`` (its inactive contacts would
+    be listed, though not in the contact problem).
+    """
+    head = np.flatnonzero(readout.geom_tissue != int(Tissue.NONE))
+    names = [model.geom(int(g)).name for g in head]
+    touching = np.concatenate([head, readout.spoon_geoms])
+    if model.nflex or not all(names) or (model.geom_gap[touching] > 0).any():
+        return None
+    twin = spec.copy()
+    for name in names:
+        twin.add_sensor(
+            name=f"spoon_contacts_{name}",
+            type=mujoco.mjtSensor.mjSENS_CONTACT,
+            objtype=mujoco.mjtObj.mjOBJ_BODY,
+            objname=SPOON_BODY,
+            reftype=mujoco.mjtObj.mjOBJ_GEOM,
+            refname=name,
+            intprm=[_contact_dataspec(*CONTACT_SLOT_FIELDS), _REDUCE_NONE, slots],
+            dim=slots * CONTACT_SLOT_WIDTH,
+        )
+    compiled = _compile(twin)
+    sensors = ContactSensors(
+        first_adr=int(compiled.sensor_adr[model.nsensor]),
+        tissue=readout.geom_tissue[head].astype(np.int8),
+        slots=slots,
+    )
+    # compiled in order after the scene's own sensors, each right after the one before
+    assert (
+        compiled.sensor_adr[model.nsensor :] == sensors.first_adr + sensors.dim * np.arange(len(head))
+    ).all()
+    return ContactSensorModel(model=compiled, sensors=sensors)
 
 
 #: MuJoCo's value of each choice of :mod:`mjxbite.types`.
@@ -441,7 +513,9 @@ def _build_rigid(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -
     spec = rigid_head_spec(head.info)
     _set_options(spec, options, has_flex=False)
     _mocap_spoon(spec, options)
-    return _finish("rigid", spec, head.info, options, cap_nm, head_xml=head.xml)
+    scene = _finish("rigid", spec, head.info, options, cap_nm, head_xml=head.xml)
+    scene.contact_sensor_model = contact_sensor_model(spec, scene.model, scene.readout, CONTACT_SENSOR_SLOTS)
+    return scene
 
 
 #: Tier registry: name -> builder (head, options, the closed-loop jaw's torque cap or None). A new tier is
