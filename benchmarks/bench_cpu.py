@@ -5,8 +5,10 @@
 
 The window and trajectories are those of ``bench_batch.py`` (the full-factorial grid's first points, the
 first ``--steps`` steps from t = 0 at ``SHORT_TIMING``; ``--steps 0``: whole bites, contact included),
-one trajectory per thread. For each tier and stepping, 1 and all threads run back to back, ``--repeats``
-times, so a machine shared with other work loads both alike; the medians and their ratio are printed.
+one trajectory per thread, or with ``--batch N`` the same N trajectories on 1 and on all threads (a
+grid's batch: the engine's set-up is shared by more bites). For each tier and stepping, 1 and all threads
+run back to back, ``--repeats`` times, so a machine shared with other work loads both alike; the medians
+and their ratio are printed.
 """
 
 from __future__ import annotations
@@ -30,21 +32,23 @@ def run(args: argparse.Namespace) -> dict:
     results: dict = {"machine": platform.node(), "cpu_count": cores, "args": vars(args), "rows": []}
     for tier in args.tier:
         cfg, scene = _scene(args, tier, (args.iterations, 1e-8))
-        full = _grid_plan(cfg, scene, args.dt, cores)
+        full = _grid_plan(cfg, scene, args.dt, max(cores, args.batch))
         for stepping in CpuStepping:
             rates: dict[int, list[float]] = {1: [], cores: []}
             for _ in range(args.repeats):
                 for threads in rates:
-                    plan = full.select(np.arange(threads), args.steps or None)
+                    count = args.batch or threads
+                    plan = full.select(np.arange(count), args.steps or None)
                     res = CpuEngine(workers=threads, stepping=stepping).run(scene, plan)
                     assert (res.status == 1).all(), res.messages
-                    rates[threads].append(threads * plan.nstep / res.run_s)
+                    rates[threads].append(count * plan.nstep / res.run_s)
             contact = float((res.traces["contact_count"] > 0).mean())
             median = {threads: statistics.median(r) for threads, r in rates.items()}
             row = {
                 "tier": tier,
                 "stepping": str(stepping),
                 "steps": plan.nstep,
+                "trajectories": args.batch or "one per thread",
                 "contact_step_share": contact,
                 "world_steps_per_s": {str(k): v for k, v in rates.items()},
                 "median_world_steps_per_s": {str(k): v for k, v in median.items()},
@@ -70,6 +74,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--dt", type=float, default=1e-3)
     parser.add_argument("--iterations", type=int, default=50)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--batch", type=int, default=0, help="trajectories per run (0: one per thread)")
     parser.add_argument("--out", default="bench_cpu.json")
     args = parser.parse_args(argv)
     args.tier = args.tier or ["rigid", "mocap"]

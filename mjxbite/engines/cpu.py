@@ -7,12 +7,16 @@ Two ways of stepping the same trajectories, bit for bit the same physics (:class
   the whole round given at once, in C, off the GIL. Each trajectory's state (``mjSTATE_INTEGRATION``, the
   warmstart included) stays in the batch between rounds. A round records the sensors and the contact
   count of every step; a trajectory without a contact in the round is reduced from its sensors alone,
-  all steps at once (:func:`mjxbite.readout.sensor_records`). A trajectory that touched the head in the
-  round goes back to the round's start and runs it again step by step on an ``MjData``, where every
-  contact is read (``data.contact`` has no batched view; the steps before its first contact keep the
-  batch's records): a step only copies its raw contacts, and the round is reduced at once after it
-  (:func:`mjxbite.readout.reduce_steps`), so that little of a step's time holds the GIL. It goes back to
-  the batch after a round whose last ``ROUND_STEPS`` steps had no contact. ``mujoco.rollout`` is not
+  all steps at once (:func:`mjxbite.readout.sensor_records`). A scene without a flex steps its
+  :class:`~mjxbite.scene.ContactSensorModel` instead, whose sensors list each head geom's spoon contacts:
+  its contact steps are reduced from the recorded sensordata too (:func:`mjxbite.readout.
+  contact_sensor_records`), so a rigid bite runs in C from start to end. A trajectory that touched the
+  head in the round (without a flex: whose contacts overflowed a sensor's slots) goes back to the round's
+  start and runs it again step by step on an ``MjData``, where every contact is read (``data.contact``
+  has no batched view; the steps before its first contact keep the batch's records): a step only copies
+  its raw contacts, and the round is reduced at once after it (:func:`mjxbite.readout.reduce_steps`), so
+  that little of a step's time holds the GIL. It goes back to the batch after a round whose last
+  ``ROUND_STEPS`` steps had no contact (without a flex: at once). ``mujoco.rollout`` is not
   used: its state output has no warmstart, so a chunked rollout could not continue a trajectory bit for
   bit.
 - ``per_step``: a thread pool runs one trajectory per task on its own ``MjData`` (``mj_step`` releases
@@ -28,11 +32,15 @@ that raised it, at the step it fired: the batch stops a simulation whose warning
 
 from __future__ import annotations
 
+import collections
 import enum
+import math
 import os
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
 
 import mujoco
 import mujoco.batch
@@ -51,7 +59,7 @@ from mjxbite.engines.base import (
     warning_message,
 )
 from mjxbite.engines.settle import INTEGRATION, Start, start_of
-from mjxbite.readout import NREDUCED, reduce_steps, sensor_records
+from mjxbite.readout import NREDUCED, contact_sensor_records, reduce_steps, sensor_records
 from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Status
 from mjxbite.trajectory import TrajectoryBatch
@@ -61,16 +69,22 @@ __all__ = ["CHUNK_STEPS", "RIGID_ROUND_STEPS", "ROUND_STEPS", "CpuEngine", "CpuS
 
 #: Steps simulated between two reductions of the readout on the per-step path (bounds memory per worker).
 CHUNK_STEPS = 500
+#: What a batched round records of the trajectories of one rollout call (their sensordata), at most, unless
+#: that is fewer than ``4 x threads`` trajectories; a round of more calls the batch several times. Bounds
+#: memory where contact sensors make a step's sensordata long (the rigid tier's: 584 values).
+ROLLOUT_BYTES = 64 * 2**20
 #: Steps of one round of the batched path on a model with a flex: a trajectory that touches the head
 #: re-runs at most this many steps (measured: one re-run per bite, 2.3% of the steps of two SHORT_TIMING
-#: bites), and each round is one call into the batch.
+#: bites).
 ROUND_STEPS = 50
-#: The same without a flex (the rigid tier): its steps take microseconds, not milliseconds, so a round's
-#: Python (the inputs, the records, the reduction of the contacts: ~0.5 ms) is spread over more of them;
-#: the extra steps a touching trajectory re-runs or steps on an ``MjData`` cost little at that speed.
-RIGID_ROUND_STEPS = 200
+#: The same without a flex (the rigid tier): its contacts come from sensors, so a round re-runs only where
+#: they overflow, and its steps take microseconds, not milliseconds, so the round's Python (the inputs, the
+#: records, the reduction: ~1-9 ms for 64 trajectories) is spread over more of them.
+RIGID_ROUND_STEPS = 500
 
 _TIME = mujoco.mjtState.mjSTATE_TIME
+#: What a batched round records of every step.
+_RECORD = ("sensordata", "ncon", _TIME)
 
 
 def _windows(first: int, nstep: int, size: int) -> list[tuple[int, int]]:
@@ -123,9 +137,9 @@ class CpuEngine(Engine):
                 _BatchedRun(scene, controls, start, buffer, self.workers, progress).run()
         elif progress:
             progress(controls.batch_size * controls.nstep)
-        return buffer.result(
-            run_s=time.perf_counter() - t0, device=f"cpu ({self.workers} threads, {stepping})"
-        )
+        sensors = stepping == CpuStepping.BATCH and scene.contact_sensor_model is not None
+        how = f"{stepping}, contacts from sensors" if sensors else str(stepping)
+        return buffer.result(run_s=time.perf_counter() - t0, device=f"cpu ({self.workers} threads, {how})")
 
     def _run_per_step(
         self,
@@ -226,7 +240,10 @@ class _BatchedRun:
         workers: int,
         progress: Progress | None,
     ) -> None:
-        model = scene.model
+        twin = scene.contact_sensor_model
+        # Without a flex, the model whose sensors reduce the contacts: the same physics, bit for bit.
+        model = self.model = scene.model if twin is None else twin.model
+        self.sensors = None if twin is None else twin.sensors
         self.scene, self.controls, self.buffer, self.progress = scene, controls, buffer, progress
         self.workers, self.first = workers, start.step
         data = mujoco.MjData(model)
@@ -244,28 +261,85 @@ class _BatchedRun:
         self.contact_free_start: dict[int, np.ndarray] = {}
         self.local = threading.local()
         self.lock = threading.Lock()  # the trace buffer is written from the MjData rounds' threads
+        self.record_memory: dict = {}  # by record item and memory: a flat array (_records)
 
     def run(self) -> None:
+        """Every round of every trajectory, in groups that take turns in the batch (:meth:`_groups`): one
+        group steps while this thread keeps the records of the other, so that no core waits for the
+        Python; at most two groups are under way (one on one thread), each with its own record memory."""
+        waiting, under_way = collections.deque(self._groups()), collections.deque()
+        # One thread steps and keeps in turn (the Python may not take a second core).
+        free_memory = [1, 0] if self.workers > 1 else [0]
+        with (
+            ThreadPoolExecutor(max_workers=self.workers) as pool,
+            ThreadPoolExecutor(max_workers=1) as stepper,
+        ):
+            self.pool, self.stepper = pool, stepper  # the MjData rounds; the batch's calls, in turn
+            while waiting or under_way:
+                while waiting and free_memory:
+                    memory = free_memory.pop()
+                    under_way.append((self._rounds(waiting.popleft(), memory), memory))
+                rounds, memory = under_way.popleft()
+                if next(rounds, None) is None:  # done
+                    free_memory.append(memory)
+                else:  # its next round is launched (the first: it just started)
+                    under_way.append((rounds, memory))
+
+    def _groups(self) -> list[np.ndarray]:
+        """The trajectories split into groups, each stepped in one call into the batch a round: as many as
+        half of ``ROLLOUT_BYTES`` of records allows, and two where there are enough for both to keep every
+        thread busy."""
+        rows = np.arange(self.controls.batch_size)
+        steps = round_steps(self.scene.model)
+        fit = ROLLOUT_BYTES // 2 // (steps * self.model.nsensordata * 8)
+        per_call = max(4 * self.workers, fit // self.workers * self.workers)
+        count = -(-len(rows) // per_call)
+        if self.workers > 1 and len(rows) >= 8 * self.workers:
+            count = max(count, 2)
+        return np.array_split(rows, count)
+
+    def _rounds(self, group: np.ndarray, memory: int) -> Iterator[bool]:
+        """Step ``group`` round by round; yields each time its batch call is launched (its records to be
+        kept at the next turn), recording into ``memory`` (0 or 1)."""
         nstep = self.controls.nstep
-        with ThreadPoolExecutor(max_workers=self.workers) as pool:
-            for start, stop in _windows(self.first, nstep, round_steps(self.scene.model)):
-                live = ~self.stopped
-                # The MjData rounds run on the pool while the batch steps the others (it releases the GIL),
-                # so that a trajectory in contact never leaves a core idle.
-                pending = [
-                    pool.submit(self._mjdata_round, row, start, stop)
-                    for row in np.flatnonzero(live & ~self.in_batch)
-                ]
-                touched = self._batch_round(np.flatnonzero(live & self.in_batch), start, stop)
-                pending += [pool.submit(self._mjdata_round, row, start, stop) for row in touched]
-                for future in pending:
-                    future.result()
-                newly_stopped = live & (self.stopped | (self.buffer.status != Status.OK))
-                self.buffer.keep_plan_phase(np.flatnonzero(newly_stopped), start)
-                self.stopped |= newly_stopped
-                if self.progress:
-                    self.progress(int(live.sum()) * (stop - start))
-                    self.progress(int(newly_stopped.sum()) * (nstep - stop))
+        member = np.zeros(self.controls.batch_size, dtype=bool)
+        member[group] = True
+        for start, stop in _windows(self.first, nstep, round_steps(self.scene.model)):
+            live = member & ~self.stopped
+            # The MjData rounds run on the pool while the batch steps the others (it releases the GIL),
+            # so that a trajectory in contact never leaves a core idle.
+            pending = [
+                self.pool.submit(self._mjdata_round, row, start, stop)
+                for row in np.flatnonzero(live & ~self.in_batch)
+            ]
+            call = self._launch(np.flatnonzero(live & self.in_batch), start, stop, memory)
+            yield True
+            touched = self._keep(call, start, stop)
+            pending += [self.pool.submit(self._mjdata_round, row, start, stop) for row in touched]
+            for future in pending:
+                future.result()
+            newly_stopped = live & (self.stopped | (self.buffer.status != Status.OK))
+            self.buffer.keep_plan_phase(np.flatnonzero(newly_stopped), start)
+            self.stopped |= newly_stopped
+            if self.progress:
+                self.progress(int(live.sum()) * (stop - start))
+                self.progress(int(newly_stopped.sum()) * (nstep - stop))
+
+    def _records(self, nrow: int, nstep: int, memory: int) -> dict:
+        """Arrays for a rollout's records (``_RECORD``) of ``nrow`` trajectories over ``nstep`` steps: views
+        of the same ``memory`` for every call of a group (fresh arrays would cost the page faults of writing
+        them anew)."""
+        out = {}
+        for item, shape, dtype in (
+            ("sensordata", (self.model.nsensordata,), np.float64),
+            ("ncon", (), np.int32),
+            (_TIME, (1,), np.float64),
+        ):
+            size, key = nrow * nstep * math.prod(shape), (item, memory)
+            if self.record_memory.get(key, np.zeros(0)).size < size:
+                self.record_memory[key] = np.empty(size, dtype)
+            out[item] = self.record_memory[key][:size].reshape(nrow, nstep, *shape)
+        return out
 
     def _inputs(self, rows: np.ndarray, start: int, stop: int) -> np.ndarray:
         """The round's inputs of trajectories ``rows`` as ``control_spec`` vectors (n, steps, ncontrol)."""
@@ -280,22 +354,38 @@ class _BatchedRun:
             parts += [pos.reshape(*shape, -1), quat.reshape(*shape, -1)]
         return np.concatenate(parts, axis=-1)
 
-    def _batch_round(self, rows: np.ndarray, start: int, stop: int) -> np.ndarray:
-        """Step ``rows`` through the round in the batch and keep those without a contact; returns the others,
-        set back to the round's start for an MjData round."""
-        if not rows.size:
-            return rows
+    def _launch(self, rows: np.ndarray, start: int, stop: int, memory: int) -> _Call:
+        """Start stepping ``rows`` through the round in the batch, on the stepper thread."""
+        batch = self.batch
+        records = None
+        if rows.size:
+            records = self.stepper.submit(
+                batch.rollout,
+                stop - start,
+                control=self._inputs(rows, start, stop),
+                control_spec=int(self.control_spec),
+                record=_RECORD,
+                ids=rows,
+                out=self._records(len(rows), stop - start, memory),
+            )
+        return _Call(rows, batch.state[rows].copy(), batch.warning[rows, :, 1].copy(), records)
+
+    def _keep(self, call: _Call, start: int, stop: int) -> np.ndarray:
+        """Keep the records of a launched round's trajectories that need no MjData round (no contact, or
+        without a flex every contact in the sensors' slots); returns the others, set back to the round's
+        start for an MjData round."""
+        if call.records is None:
+            return call.rows
         batch, buffer = self.batch, self.buffer
-        saved = batch.state[rows].copy()
-        warnings_before = batch.warning[rows, :, 1].copy()
-        out = batch.rollout(
-            stop - start,
-            control=self._inputs(rows, start, stop),
-            control_spec=int(self.control_spec),
-            record=("sensordata", "ncon", _TIME),
-            ids=rows,
-        )
-        touched = out["ncon"].any(axis=1)
+        rows, saved, warnings_before = call.rows, call.saved, call.warnings_before
+        out = call.records.result()
+        if self.sensors is None:
+            touched = out["ncon"].any(axis=1)
+            records = sensor_records(out["sensordata"][~touched], self.scene.readout)
+        else:
+            every, fits = contact_sensor_records(out["sensordata"], self.scene.readout, self.sensors)
+            touched = ~fits.all(axis=1)
+            records = every[~touched]
         batch.state[rows[touched]] = saved[touched]
         self.in_batch[rows[touched]] = False
         for k in np.flatnonzero(touched):
@@ -303,7 +393,6 @@ class _BatchedRun:
             first = int(np.argmax(out["ncon"][k] > 0))
             self.contact_free_start[int(rows[k])] = out["sensordata"][k, :first].copy()
         free = ~touched
-        records = sensor_records(out["sensordata"][free], self.scene.readout)
         warned = (batch.warning[rows[free], :, 1] > warnings_before[free]).any(axis=1)
         # A simulation stops at the step its warning fired; its later records repeat that step's.
         clock = out[_TIME][free, :, 0]
@@ -323,8 +412,7 @@ class _BatchedRun:
 
     def _mjdata_round(self, row: int, start: int, stop: int) -> None:
         """Step trajectory ``row`` through the round on this thread's ``MjData``, reading every contact."""
-        scene, buffer = self.scene, self.buffer
-        model = scene.model
+        scene, buffer, model = self.scene, self.buffer, self.model
         data = getattr(self.local, "data", None)
         if data is None:
             data = self.local.data = mujoco.MjData(model)
@@ -336,7 +424,7 @@ class _BatchedRun:
         no_warning = warnings.tobytes()
         inputs = self._inputs(np.array([row]), start, stop)[0]
         spec = int(self.control_spec)
-        log = _RoundLog(scene, stop - start)
+        log = _RoundLog(scene, model, stop - start)
         # A trajectory that touched the head in this round's batch call has the records of the steps before
         # its first contact from there: they are stepped again, not read.
         contact_free = self.contact_free_start.pop(row, np.zeros((0, model.nsensordata)))
@@ -365,7 +453,19 @@ class _BatchedRun:
         mujoco.mj_getState(model, data, state, INTEGRATION)
         # Back to the batch after ROUND_STEPS steps without contact (a whole round of a model with a flex):
         # a trajectory that touches again soon costs the batch a round it steps again, less than an MjData's.
-        self.in_batch[row] = not log.contact_in_last(ROUND_STEPS)
+        # With contact sensors the batch reads contacts too: back at once (only an overflow came here).
+        self.in_batch[row] = self.sensors is not None or not log.contact_in_last(ROUND_STEPS)
+
+
+@dataclass(frozen=True)
+class _Call:
+    """A round of trajectories ``rows`` launched in the batch: their states and warning counts before it,
+    and its records to come (None for no rows)."""
+
+    rows: np.ndarray
+    saved: np.ndarray
+    warnings_before: np.ndarray
+    records: Future | None
 
 
 class _RoundLog:
@@ -373,8 +473,7 @@ class _RoundLog:
     contacts, copied step by step and reduced once after the round (:func:`mjxbite.readout.reduce_steps`),
     so that the Python work of a step, which holds the GIL while the other threads step, stays small."""
 
-    def __init__(self, scene: Scene, nstep: int) -> None:
-        model = scene.model
+    def __init__(self, scene: Scene, model: mujoco.MjModel, nstep: int) -> None:
         self.model, self.readout = model, scene.readout
         self.sensordata = np.empty((nstep, model.nsensordata))
         self.nvert = int(model.flex_vertnum[0]) if model.nflex else 0
