@@ -33,7 +33,7 @@ def run(args: argparse.Namespace) -> dict:
     for tier in args.tier:
         cfg, scene = _scene(args, tier, (args.iterations, 1e-8))
         full = _grid_plan(cfg, scene, args.dt, max(cores, args.batch))
-        for stepping in CpuStepping:
+        for stepping in args.stepping:
             rates: dict[int, list[float]] = {1: [], cores: []}
             for _ in range(args.repeats):
                 for threads in rates:
@@ -75,9 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--iterations", type=int, default=50)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--batch", type=int, default=0, help="trajectories per run (0: one per thread)")
+    parser.add_argument("--stepping", action="append", choices=[str(s) for s in CpuStepping])
     parser.add_argument("--out", default="bench_cpu.json")
     args = parser.parse_args(argv)
     args.tier = args.tier or ["rigid", "mocap"]
+    args.stepping = [CpuStepping(s) for s in args.stepping or CpuStepping]
     t0 = time.perf_counter()
     results = run(args)
     results["wall_s"] = time.perf_counter() - t0
