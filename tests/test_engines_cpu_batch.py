@@ -113,3 +113,18 @@ def test_a_last_round_of_one_step_runs(rigid):
     batched, per_step = both(rigid, plan)
     assert batched.status.tolist() == [Status.OK, Status.OK]
     assert_same(batched, per_step)
+
+
+def test_two_groups_take_turns_with_overflows_and_a_warning(head, monkeypatch):
+    """16 trajectories on 2 threads step in two groups that take turns in the batch (8 a thread), with
+    MjData rounds (2 slots a geom: the deep bites overflow) and a warning in one of them."""
+    monkeypatch.setattr(scene_module, "CONTACT_SENSOR_SLOTS", 2)
+    scene = build_scene(head, SceneOptions(tier="rigid", timestep_s=DT, integrator="implicitfast"))
+    bites = [DEEP, *BITES, BiteParameters(80, 50, 120, 0)] * 4
+    plan = plan_batch(bites, SHORT_TIMING, DT, max_insertion_depth_mm=head.max_insertion_depth_mm)
+    plan.jaw_target_rad = plan.jaw_target_rad.copy()
+    plan.jaw_target_rad[13, 900] = np.nan  # in contact, in the second group
+    batched, per_step = both(scene, plan)
+    assert batched.status.tolist() == [Status.OK] * 13 + [Status.WARNING] + [Status.OK] * 2
+    assert batched.failed_step[13] == 900
+    assert_same(batched, per_step, SUM_RTOL)

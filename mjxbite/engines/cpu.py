@@ -260,7 +260,8 @@ class _BatchedRun:
         # The sensordata of the steps before a round's first contact, by trajectory, for its MjData round.
         self.contact_free_start: dict[int, np.ndarray] = {}
         self.local = threading.local()
-        self.lock = threading.Lock()  # the trace buffer is written from the MjData rounds' threads
+        # The trace buffer and `stopped` are written from the MjData rounds' threads too.
+        self.lock = threading.Lock()
         self.record_memory: dict = {}  # by record item and memory: a flat array (_records)
 
     def run(self) -> None:
@@ -306,21 +307,23 @@ class _BatchedRun:
         member[group] = True
         for start, stop in _windows(self.first, nstep, round_steps(self.scene.model)):
             live = member & ~self.stopped
+            in_batch = live & self.in_batch  # before an MjData round of this round can change it
             # The MjData rounds run on the pool while the batch steps the others (it releases the GIL),
             # so that a trajectory in contact never leaves a core idle.
             pending = [
                 self.pool.submit(self._mjdata_round, row, start, stop)
-                for row in np.flatnonzero(live & ~self.in_batch)
+                for row in np.flatnonzero(live & ~in_batch)
             ]
-            call = self._launch(np.flatnonzero(live & self.in_batch), start, stop, memory)
+            call = self._launch(np.flatnonzero(in_batch), start, stop, memory)
             yield True
             touched = self._keep(call, start, stop)
             pending += [self.pool.submit(self._mjdata_round, row, start, stop) for row in touched]
             for future in pending:
                 future.result()
-            newly_stopped = live & (self.stopped | (self.buffer.status != Status.OK))
-            self.buffer.keep_plan_phase(np.flatnonzero(newly_stopped), start)
-            self.stopped |= newly_stopped
+            with self.lock:  # the other group's MjData rounds may be writing the buffer
+                newly_stopped = live & (self.stopped | (self.buffer.status != Status.OK))
+                self.buffer.keep_plan_phase(np.flatnonzero(newly_stopped), start)
+                self.stopped |= newly_stopped
             if self.progress:
                 self.progress(int(live.sum()) * (stop - start))
                 self.progress(int(newly_stopped.sum()) * (nstep - stop))
@@ -447,8 +450,8 @@ class _BatchedRun:
                 buffer.add_vertex_load(rows, start, loads[None])
             if failed is not None:
                 buffer.fail(row, failed, Status.WARNING, warning_message(warnings, failed))
+                self.stopped[row] = True
         if failed is not None:
-            self.stopped[row] = True
             return
         mujoco.mj_getState(model, data, state, INTEGRATION)
         # Back to the batch after ROUND_STEPS steps without contact (a whole round of a model with a flex):
