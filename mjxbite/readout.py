@@ -329,8 +329,9 @@ def contact_sensor_records(
 
     The record :func:`reduce_step` gives the same step, but for the order of the sums (per geom here, in
     ``data.contact``'s order there: they agree to rounding). Where a step does not fit, a sensor found more
-    contacts than it lists and the step's contact columns miss some: read that step whole instead. Any
-    leading shape, so an engine reduces a whole round of recorded steps at once.
+    contacts than it lists, or lists one at the margin that may not be in the contact problem, and the
+    step's contact columns may be wrong: read that step whole instead. Any leading shape, so an engine
+    reduces a whole round of recorded steps at once.
     """
     # The sensor columns alone decide "finite" here: a state gone NaN reaches the spoon's position and the
     # kinetic energy, and a contact step checks its listed forces.
@@ -339,25 +340,27 @@ def contact_sensor_records(
     found = blocks[..., 0, _SLOT_FOUND]  # (..., nsensor): each sensor's every match, listed or not
     fits = (found <= sensors.slots).all(axis=-1)
     flat = out.reshape(-1, NREDUCED)
-    _add_contact_slots(flat, blocks.reshape(-1, *blocks.shape[-3:]), spec, sensors)
-    return flat.reshape(out.shape), fits
+    outside = _add_contact_slots(flat, blocks.reshape(-1, *blocks.shape[-3:]), spec, sensors)
+    return flat.reshape(out.shape), fits & ~outside.reshape(fits.shape)
 
 
 def _add_contact_slots(
     out: np.ndarray, blocks: np.ndarray, spec: ReadoutSpec, sensors: ContactSensors
-) -> None:
+) -> np.ndarray:
     """Fill the contact columns of ``out`` (n, ``NREDUCED``), the sensor records of n steps, from their
     sensors' slots ``blocks`` (n, nsensor, slots, width), those of the sensors that found a contact only
-    (most steps touch nothing, and a touching step few geoms)."""
+    (most steps touch nothing, and a touching step few geoms). Returns the steps (n,) bool that list a
+    contact at a distance of 0 or more: MuJoCo may have left it out of the contact problem (at the margin,
+    0 on a scene with contact sensors), which a sensor cannot tell, so they are to be read whole."""
+    n = len(out)
     step, sensor = np.nonzero(blocks[:, :, 0, _SLOT_FOUND] > 0)
     if not step.size:
-        return
+        return np.zeros(n, dtype=bool)
     slot = blocks[step, sensor]  # (m, slots, width)
     valid = np.arange(sensors.slots) < slot[:, :1, _SLOT_FOUND]
     normal = np.where(valid, slot[..., _SLOT_NORMAL], 0.0)
     soft = (sensors.tissue[sensor] == int(Tissue.SOFT))[:, None]
     lip = soft & (slot[..., _SLOT_X] > -spec.lip_zone_depth_m)
-    n = len(out)
 
     def per_step(values: np.ndarray) -> np.ndarray:
         return np.bincount(step, weights=values.sum(axis=1), minlength=n)
@@ -382,6 +385,8 @@ def _add_contact_slots(
     out[:, REDUCED["min_contact_dist_m"]] = deepest
     infinite = np.bincount(step, weights=~np.isfinite(normal).all(axis=1), minlength=n) > 0
     out[infinite, REDUCED["finite"]] = 0.0
+    at_margin = (valid & (slot[..., _SLOT_DIST] >= 0.0)).any(axis=1)
+    return np.bincount(step, weights=at_margin, minlength=n) > 0
 
 
 @dataclass(frozen=True)

@@ -260,14 +260,17 @@ def contact_sensor_model(
 ) -> ContactSensorModel | None:
     """:class:`ContactSensorModel` of the scene compiled from ``spec`` as ``model`` (``spec`` is not changed).
 
-    None where the model has a flex (a sensor names no flex element, so no vertex loads), or a head geom
-    without a name (a sensor refers to it by name) or with a contact ``gap`` (its inactive contacts would
-    be listed, though not in the contact problem).
+    None where the model has a flex (a sensor names no flex element, so no vertex loads), no head geom, a
+    head geom without a name (a sensor refers to it by name), explicit contact pairs, or a ``margin`` or
+    ``gap`` on a geom the spoon touches: a sensor lists contacts that MuJoCo leaves out of the contact
+    problem alike, and with both 0 those sit at a distance of 0 or more, which the readout then reads
+    whole (:func:`mjxbite.readout.contact_sensor_records`).
     """
     head = np.flatnonzero(readout.geom_tissue != int(Tissue.NONE))
     names = [model.geom(int(g)).name for g in head]
     touching = np.concatenate([head, readout.spoon_geoms])
-    if model.nflex or not all(names) or (model.geom_gap[touching] > 0).any():
+    margins = np.concatenate([model.geom_margin[touching], model.geom_gap[touching]])
+    if model.nflex or not head.size or not all(names) or model.npair or (margins != 0).any():
         return None
     twin = spec.copy()
     for name in names:

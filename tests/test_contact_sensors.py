@@ -87,3 +87,17 @@ def test_a_step_with_more_contacts_than_slots_is_flagged(head, monkeypatch):
     got, fits = contact_sensor_records(sensordata, scene.readout, twin.sensors)
     assert 0 < (~fits).sum() < (records[:, REDUCED["contact_count"]] > 0).sum()
     _assert_records_agree(got[fits], records[fits])
+
+
+def test_a_contact_at_the_margin_is_read_whole(rigid):
+    """A listed contact at a distance of 0 may be outside the contact problem (MuJoCo excludes it, the
+    sensor lists it with no force): its step does not fit; one inside fits and is counted."""
+    sensors = rigid.contact_sensor_model.sensors
+    sensordata = np.zeros((2, rigid.contact_sensor_model.model.nsensordata))
+    slots = sensors.blocks(sensordata)  # a view: writing it writes sensordata
+    slots[:, 0, 0, :] = [1.0, 2.5, 0.1, 0.0, -1e-3, 0.0, 0.0, 0.01]  # found, force, dist, pos
+    slots[1, 0, 0, 4] = 0.0
+    records, fits = contact_sensor_records(sensordata, rigid.readout, sensors)
+    assert fits.tolist() == [True, False]
+    assert records[0, REDUCED["contact_count"]] == 1 and records[0, REDUCED["force_sum_n"]] == 2.5
+    assert records[0, REDUCED["min_contact_dist_m"]] == -1e-3

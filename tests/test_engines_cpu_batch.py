@@ -12,10 +12,13 @@ sum the same per-step loads in other groups (a round of ``round_steps`` instead 
 
 from __future__ import annotations
 
+from concurrent.futures import Future
+
 import numpy as np
 import pytest
 
 from mjxbite import scene as scene_module
+from mjxbite.engines import cpu
 from mjxbite.engines.cpu import CpuEngine, CpuStepping, round_steps
 from mjxbite.scene import SceneOptions, build_scene
 from mjxbite.schema import Status
@@ -118,6 +121,40 @@ def test_a_last_round_of_one_step_runs(rigid):
 def test_two_groups_take_turns_with_overflows_and_a_warning(head, monkeypatch):
     """16 trajectories on 2 threads step in two groups that take turns in the batch (8 a thread), with
     MjData rounds (2 slots a geom: the deep bites overflow) and a warning in one of them."""
+    _two_groups_agree(head, monkeypatch)
+
+
+class _AtOnce:
+    """An executor of one thread whose calls run at submit, as an idle stepper may start them."""
+
+    def __init__(self, max_workers: int) -> None:
+        pass
+
+    def __enter__(self) -> _AtOnce:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+    def submit(self, function, *args, **kwargs) -> Future:
+        future: Future = Future()
+        future.set_result(function(*args, **kwargs))
+        return future
+
+
+def test_a_batch_call_that_starts_at_once_keeps_its_start(head, monkeypatch):
+    """A round's states and warning counts are taken before its call is handed to the stepper (an idle one
+    runs it at once: taken after, the warning went unseen and an overflow re-ran from the round's end)."""
+    executor = cpu.ThreadPoolExecutor
+    monkeypatch.setattr(
+        cpu,
+        "ThreadPoolExecutor",
+        lambda max_workers: _AtOnce(1) if max_workers == 1 else executor(max_workers),
+    )
+    _two_groups_agree(head, monkeypatch)
+
+
+def _two_groups_agree(head, monkeypatch) -> None:
     monkeypatch.setattr(scene_module, "CONTACT_SENSOR_SLOTS", 2)
     scene = build_scene(head, SceneOptions(tier="rigid", timestep_s=DT, integrator="implicitfast"))
     bites = [DEEP, *BITES, BiteParameters(80, 50, 120, 0)] * 4

@@ -278,8 +278,9 @@ class _BatchedRun:
             self.pool, self.stepper = pool, stepper  # the MjData rounds; the batch's calls, in turn
             while waiting or under_way:
                 while waiting and free_memory:
+                    # first, so that its first call steps while the group under way is kept
                     memory = free_memory.pop()
-                    under_way.append((self._rounds(waiting.popleft(), memory), memory))
+                    under_way.appendleft((self._rounds(waiting.popleft(), memory), memory))
                 rounds, memory = under_way.popleft()
                 if next(rounds, None) is None:  # done
                     free_memory.append(memory)
@@ -294,7 +295,7 @@ class _BatchedRun:
         steps = round_steps(self.scene.model)
         fit = ROLLOUT_BYTES // 2 // (steps * self.model.nsensordata * 8)
         per_call = max(4 * self.workers, fit // self.workers * self.workers)
-        count = -(-len(rows) // per_call)
+        count = max(1, -(-len(rows) // per_call))
         if self.workers > 1 and len(rows) >= 8 * self.workers:
             count = max(count, 2)
         return np.array_split(rows, count)
@@ -360,6 +361,8 @@ class _BatchedRun:
     def _launch(self, rows: np.ndarray, start: int, stop: int, memory: int) -> _Call:
         """Start stepping ``rows`` through the round in the batch, on the stepper thread."""
         batch = self.batch
+        # Before the call: an idle stepper starts it at once.
+        saved, warnings_before = batch.state[rows].copy(), batch.warning[rows, :, 1].copy()
         records = None
         if rows.size:
             records = self.stepper.submit(
@@ -371,7 +374,7 @@ class _BatchedRun:
                 ids=rows,
                 out=self._records(len(rows), stop - start, memory),
             )
-        return _Call(rows, batch.state[rows].copy(), batch.warning[rows, :, 1].copy(), records)
+        return _Call(rows, saved, warnings_before, records)
 
     def _keep(self, call: _Call, start: int, stop: int) -> np.ndarray:
         """Keep the records of a launched round's trajectories that need no MjData round (no contact, or
@@ -517,4 +520,6 @@ class _RoundLog:
         keep = np.flatnonzero(raw["efc_address"] >= 0)
         step = np.repeat(np.array(self.steps, dtype=np.int64), self.ncon)[keep]
         positions = None if self.vertex_pos is None else self.vertex_pos[:nstep]
-        return reduce_steps(contacts, step, self.sensordata[:nstep], self.readout, positions)
+        # the scene's own sensors: a twin's contact slots are not part of the record
+        sensordata = self.sensordata[:nstep, : self.readout.sensors.nsensordata]
+        return reduce_steps(contacts, step, sensordata, self.readout, positions)
