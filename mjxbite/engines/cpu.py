@@ -16,7 +16,9 @@ Two ways of stepping the same trajectories, bit for bit the same physics (:class
   has no batched view; the steps before its first contact keep the batch's records): a step only copies
   its raw contacts, and the round is reduced at once after it (:func:`mjxbite.readout.reduce_steps`), so
   that little of a step's time holds the GIL. It goes back to the batch after a round whose last
-  ``ROUND_STEPS`` steps had no contact (without a flex: at once). ``mujoco.rollout`` is not
+  ``ROUND_STEPS`` steps had no contact (without a flex: at once). Enough trajectories step in two
+  groups that take turns (:meth:`_BatchedRun.run`): the batch steps one group's round on a helper thread
+  while this one keeps the other's records, so no core waits for the Python. ``mujoco.rollout`` is not
   used: its state output has no warmstart, so a chunked rollout could not continue a trajectory bit for
   bit.
 - ``per_step``: a thread pool runs one trajectory per task on its own ``MjData`` (``mj_step`` releases
