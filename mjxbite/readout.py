@@ -321,6 +321,15 @@ def sensor_records(sensordata: np.ndarray, spec: ReadoutSpec) -> np.ndarray:
     return out
 
 
+def _lip_zones(
+    soft: np.ndarray, x_m: np.ndarray, z_m: np.ndarray, spec: ReadoutSpec
+) -> tuple[np.ndarray, np.ndarray]:
+    """Which soft contacts at ``x_m``, ``z_m`` (mouth frame) are lip contacts (in front of the lip-zone
+    depth), and which of those are on the lower lip (below the lip centre)."""
+    lip = soft & (x_m > -spec.lip_zone_depth_m)
+    return lip, lip & (z_m < 0.0)
+
+
 def contact_sensor_records(
     sensordata: np.ndarray, spec: ReadoutSpec, sensors: ContactSensors
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -360,7 +369,7 @@ def _add_contact_slots(
     valid = np.arange(sensors.slots) < slot[:, :1, _SLOT_FOUND]
     normal = np.where(valid, slot[..., _SLOT_NORMAL], 0.0)
     soft = (sensors.tissue[sensor] == int(Tissue.SOFT))[:, None]
-    lip = soft & (slot[..., _SLOT_X] > -spec.lip_zone_depth_m)
+    lip, lower_lip = _lip_zones(soft, slot[..., _SLOT_X], slot[..., _SLOT_Z], spec)
 
     def per_step(values: np.ndarray) -> np.ndarray:
         return np.bincount(step, weights=values.sum(axis=1), minlength=n)
@@ -379,7 +388,7 @@ def _add_contact_slots(
     np.maximum.at(peak, step, normal.max(axis=1))
     out[:, REDUCED["max_contact_force_n"]] = peak
     out[:, REDUCED["lip_force_n"]] = per_step(np.where(lip, normal, 0.0))
-    out[:, REDUCED["lower_lip_force_n"]] = per_step(np.where(lip & (slot[..., _SLOT_Z] < 0.0), normal, 0.0))
+    out[:, REDUCED["lower_lip_force_n"]] = per_step(np.where(lower_lip, normal, 0.0))
     deepest = np.zeros(n)
     np.minimum.at(deepest, step, np.where(valid, slot[..., _SLOT_DIST], 0.0).min(axis=1))
     out[:, REDUCED["min_contact_dist_m"]] = deepest
@@ -408,7 +417,7 @@ def _classify(contacts: StepContacts, spec: ReadoutSpec) -> _Classified:
     tissue, other, on_flex = _partner(contacts, spec)
     head = tissue != int(Tissue.NONE)
     soft = tissue == int(Tissue.SOFT)
-    lip = soft & (contacts.pos_m[:, 0] > -spec.lip_zone_depth_m)
+    lip, lower_lip = _lip_zones(soft, contacts.pos_m[:, 0], contacts.pos_m[:, 2], spec)
     return _Classified(
         normal_n=np.where(head, contacts.normal_n, 0.0),
         dist_m=np.where(head, contacts.dist_m, 0.0),
@@ -416,7 +425,7 @@ def _classify(contacts: StepContacts, spec: ReadoutSpec) -> _Classified:
         soft=soft,
         bone=tissue == int(Tissue.BONE),
         lip=lip,
-        lower_lip=lip & (contacts.pos_m[:, 2] < 0.0),
+        lower_lip=lower_lip,
         loads_surface=on_flex & soft,
         other=other,
     )

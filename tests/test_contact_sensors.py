@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from mjxbite import scene as scene_module
-from mjxbite.engines.base import reduce_mjdata
+from mjxbite.engines.base import apply_inputs, reduce_mjdata
 from mjxbite.readout import REDUCED, Tissue, contact_sensor_records
 from mjxbite.scene import SceneOptions, build_scene, controls_for
 from mjxbite.trajectory import SHORT_TIMING, BiteParameters, plan_batch
@@ -40,9 +40,7 @@ def _step_both(scene, model, bite, head):
     records, sensordata, qpos_gap = [], [], 0.0
     for t in range(int(plan.length[0])):
         for data, m in ((own, scene.model), (twin, model)):
-            data.ctrl[:] = controls.ctrl[0, t]
-            data.mocap_pos[scene.mocap_id] = controls.mocap_pos[0, t]
-            data.mocap_quat[scene.mocap_id] = controls.mocap_quat[0, t]
+            apply_inputs(scene, data, controls, 0, t)
             mujoco.mj_step(m, data)
         qpos_gap = max(qpos_gap, float(np.abs(own.qpos - twin.qpos).max()))
         records.append(reduce_mjdata(scene, own)[0])

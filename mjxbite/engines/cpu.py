@@ -85,8 +85,6 @@ ROUND_STEPS = 50
 RIGID_ROUND_STEPS = 500
 
 _TIME = mujoco.mjtState.mjSTATE_TIME
-#: What a batched round records of every step.
-_RECORD = ("sensordata", "ncon", _TIME)
 
 
 def _windows(first: int, nstep: int, size: int) -> list[tuple[int, int]]:
@@ -332,9 +330,9 @@ class _BatchedRun:
                 self.progress(int(newly_stopped.sum()) * (nstep - stop))
 
     def _records(self, nrow: int, nstep: int, memory: int) -> dict:
-        """Arrays for a rollout's records (``_RECORD``) of ``nrow`` trajectories over ``nstep`` steps: views
-        of the same ``memory`` for every call of a group (fresh arrays would cost the page faults of writing
-        them anew)."""
+        """Arrays for what a round records of every step (sensordata, ncon, time) of ``nrow`` trajectories
+        over ``nstep`` steps, by record item: views of the same ``memory`` for every call of a group (fresh
+        arrays would cost the page faults of writing them anew)."""
         out = {}
         for item, shape, dtype in (
             ("sensordata", (self.model.nsensordata,), np.float64),
@@ -367,14 +365,15 @@ class _BatchedRun:
         saved, warnings_before = batch.state[rows].copy(), batch.warning[rows, :, 1].copy()
         records = None
         if rows.size:
+            out = self._records(len(rows), stop - start, memory)
             records = self.stepper.submit(
                 batch.rollout,
                 stop - start,
                 control=self._inputs(rows, start, stop),
                 control_spec=int(self.control_spec),
-                record=_RECORD,
+                record=tuple(out),
                 ids=rows,
-                out=self._records(len(rows), stop - start, memory),
+                out=out,
             )
         return _Call(rows, saved, warnings_before, records)
 
