@@ -23,11 +23,11 @@ import numpy as np
 
 from mjxbite.types import SpoonKind
 
-__all__ = ["SPOONS", "BoxSpoon", "ShellSpoon", "Spoon", "spoon_for"]
+__all__ = ["SPOONS", "SPOON_FRICTION", "BoxSpoon", "ShellSpoon", "Spoon", "spoon_for"]
 
 #: What every spoon geom shares: it collides with head and skull (the bits the scene passes), condim 3,
 #: the friction of polished steel on wet skin.
-_FRICTION = [0.4, 0.005, 0.0001]
+SPOON_FRICTION = [0.4, 0.005, 0.0001]
 _STEEL = [0.75, 0.77, 0.8, 1.0]
 
 
@@ -55,7 +55,7 @@ def _capsule(
         contype=contype,
         conaffinity=contype,
         condim=3,
-        friction=_FRICTION,
+        friction=SPOON_FRICTION,
         rgba=_STEEL,
     )
 
@@ -89,7 +89,7 @@ class BoxSpoon:
             contype=contype,
             conaffinity=contype,
             condim=3,
-            friction=_FRICTION,
+            friction=SPOON_FRICTION,
             rgba=_STEEL,
         )
         rim_ends = np.array([[-tip_r, -half_w + tip_r, 0], [-tip_r, half_w - tip_r, 0]])
