@@ -1,4 +1,5 @@
-"""Refine a head folder's tetrahedra around the lips only, keeping its shape, skinning and labels.
+"""Refine a head folder's tetrahedra where the spoon touches (the lips, optionally the cavity), keeping its
+shape, skinning and labels.
 
 The block study of docs/convergence.md ("A block of tissue") predicts that the lips' force converges
 once their elements are no larger than the spoon rim's contact patch (about 4 mm for the box spoon).
@@ -26,14 +27,14 @@ import numpy as np
 
 from mjxbite.head.build import FLEX_NAME, BuiltHead, SoftMaterial, compile_model, load_head, write_head
 from mjxbite.head.mass import set_vertex_masses
-
-_EDGES = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
+from mjxbite.head.tetra import TET_EDGES
 
 
 def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
     """Distance from the segment that runs from the lip centre ``depth_m`` back into the mouth (-x)."""
-    along = np.clip(points[:, 0], -depth_m, 0.0)
-    return np.linalg.norm(points - np.stack([along, np.zeros_like(along), np.zeros_like(along)], 1), axis=1)
+    offset = points.copy()
+    offset[:, 0] -= np.clip(points[:, 0], -depth_m, 0.0)
+    return np.linalg.norm(offset, axis=1)
 
 
 def bisect_region(
@@ -47,7 +48,7 @@ def bisect_region(
         xyz = np.asarray(verts)
         elem = np.asarray(tets)
         near = _distance_to_axis(xyz[elem].mean(axis=1), depth_m) < radius_m
-        edges = np.sort(elem[near][:, _EDGES].reshape(-1, 2), axis=1)
+        edges = np.sort(elem[near][:, TET_EDGES].reshape(-1, 2), axis=1)
         if not len(edges):
             break
         length = np.linalg.norm(xyz[edges[:, 0]] - xyz[edges[:, 1]], axis=1)
@@ -58,7 +59,7 @@ def bisect_region(
         touched: set[int] = set()
         around: dict[tuple[int, int], list[int]] = {}
         for index, tet in enumerate(tets):
-            for a, b in _EDGES:
+            for a, b in TET_EDGES:
                 around.setdefault(tuple(sorted((tet[a], tet[b]))), []).append(index)
         for a, b in edges[order][length[order] > max_edge_m]:
             owners = around[(int(a), int(b))]
@@ -76,13 +77,16 @@ def bisect_region(
 
 
 def refine_head(head: BuiltHead, radius_m: float, max_edge_m: float, depth_m: float = 0.0) -> BuiltHead:
-    """``head`` with its elements near the lips bisected (module docstring)."""
+    """``head`` with its elements near the lips (and the mouth's axis to ``depth_m``) bisected (module
+    docstring)."""
     spec = head.spec()
     flex = spec.flex(FLEX_NAME)
     names = list(flex.vertbody)
     vertices = np.array([spec.body(name).pos for name in names])
     tets = np.asarray(flex.elem).reshape(-1, 4)
     new_vertices, new_tets = bisect_region(vertices, tets, depth_m, radius_m, max_edge_m)
+    # The new vertex bodies go into the MJCF text after the old ones: MjSpec would append them after the
+    # skull and mandible, which would put the jaw's degree of freedom among the vertices'.
     template = re.search(rf'<body name="{names[0]}" pos="[^"]*">.*?</body>', head.xml, re.S).group(0)
     template = re.sub(r"\s*<site [^>]*/>", "", template)
     bodies = "".join(

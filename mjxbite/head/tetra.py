@@ -26,6 +26,7 @@ __all__ = [
     "TetError",
     "TetMesh",
     "TetQuality",
+    "TET_EDGES",
     "check_quality",
     "quality_problem",
     "signed_volumes",
@@ -33,6 +34,8 @@ __all__ = [
     "tetrahedralize",
 ]
 
+#: The six edges of a tetrahedron, as pairs of its corner positions.
+TET_EDGES = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
 #: Below this many vertices fTetWild cannot keep a head with a mouth cavity in one piece.
 MIN_VERTICES = 60
 #: Elements worse than these are rejected: they make the elastic solve ill-conditioned.
@@ -110,11 +113,10 @@ def tet_quality(mesh: TetMesh) -> TetQuality:
     p = v[faces]
     n = np.cross(p[..., 1, :] - p[..., 0, :], p[..., 2, :] - p[..., 0, :])
     n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
-    pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
-    cos = np.stack([np.einsum("ij,ij->i", n[:, i], n[:, j]) for i, j in pairs], axis=1)
+    # Any two of the four faces meet at an edge: their six pairs are the same index pairs as the edges.
+    cos = np.stack([np.einsum("ij,ij->i", n[:, i], n[:, j]) for i, j in TET_EDGES], axis=1)
     dihedral = 180.0 - np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
-    edges = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
-    l_rms = np.sqrt(np.mean([np.sum((v[t[:, i]] - v[t[:, j]]) ** 2, axis=1) for i, j in edges], axis=0))
+    l_rms = np.sqrt(np.mean([np.sum((v[t[:, i]] - v[t[:, j]]) ** 2, axis=1) for i, j in TET_EDGES], axis=0))
     shape = 6.0 * np.sqrt(2.0) * vol / np.maximum(l_rms, 1e-300) ** 3
     return TetQuality(
         n_tets=len(t),
