@@ -4,14 +4,17 @@ The head's soft-tissue force falls by about half per halving of the element size
 wherever the lips close on an edge or a thin capsule, and converges where a flat face presses. This
 study takes the head out of it: a block of the head's tissue (E, nu, density, damping, flex radius and
 energy as the shipped head; bottom face pinned, no gravity) meshed with a structured grid of tetrahedra
-at element size h, indented to a fixed depth by a rigid indenter on a mocap body with the spoon's
-contact parameters. The force at rest is the sum of the normal forces of every indenter-block contact.
+at element size h, indented to a fixed depth by a rigid indenter on a mocap body, with near-rigid
+contacts (the tissue alone; ``--contact spoon`` for the spoon's). The force at rest is the sum of the
+normal forces of every indenter-block contact.
 
-    python benchmarks/indentation.py --sizes-mm 10,5,2.5 --out indentation.csv
-    python benchmarks/indentation.py --indenters flat,capsule5 --sizes-mm 4,2 --depth-mm 2
+    python benchmarks/indentation.py --sizes-mm 8,4,2,1.33 --offsets 0,0.5 --out indentation.csv
+    python benchmarks/indentation.py --contact spoon --sizes-mm 8,4,2
 
-If the concentrated contacts are the cause, a flat punch converges at coarse h while a capsule's force
-falls with h until the elements resolve its contact patch (half-width sqrt(2 R depth) for radius R).
+A wide capsule's force converges at coarse h; a narrow one's falls with h until the elements resolve
+its contact patch (``Indenter.contact_half_width_m``). The flat punch's sharp edges cut into the mesh,
+and the sphere, a contact in three dimensions, needs a block wider along y than the default 8 mm:
+neither is in the default set.
 """
 
 from __future__ import annotations
@@ -26,13 +29,12 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from mjxbite.head.build import ELASTIC3D, ElasticModel, SoftMaterial
+from mjxbite.head.build import ELASTIC3D, FLEX_RADIUS_M, TISSUE_FRICTION, ElasticModel, SoftMaterial
+from mjxbite.head.tetra import signed_volumes
 from mjxbite.spoon import SPOON_FRICTION
 
 #: The shipped head's tissue: 5 kg over 4.418 litres of tetrahedra.
 DENSITY_KG_M3 = 1132.0
-#: The shipped head's flex vertex radius (m).
-FLEX_RADIUS_M = 0.001
 
 #: Kuhn's split of the unit cube into six tetrahedra along its main diagonal (corner index = x + 2y + 4z);
 #: every cube split the same way makes a conforming mesh.
@@ -86,9 +88,8 @@ class Block:
             corner = [index[i + c % 2, j + (c // 2) % 2, k + c // 4] for c in range(8)]
             tets.extend([corner[a] for a in tet] for tet in _KUHN)
         tets = np.array(tets)
-        a, b, c, d = (xyz[tets[:, n]] for n in range(4))
-        positive = np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a) > 0
-        # MuJoCo's flex elements run the other way round (the shipped head's all do).
+        # MuJoCo's flex elements run the other way round from a TetMesh's (the shipped head's all do).
+        positive = signed_volumes(xyz, tets) > 0
         tets[positive] = tets[positive][:, [0, 2, 1, 3]]
         return xyz, tets, index[:, :, 0].ravel()
 
@@ -133,7 +134,7 @@ def model_xml(
               mass="{DENSITY_KG_M3 * volume}" point="{" ".join(f"{x:.7g}" for x in xyz.ravel())}"
               element="{" ".join(map(str, tets.ravel()))}">
       <elasticity young="{material.young_pa}" poisson="{material.poisson}" damping="{material.damping}"/>
-      <contact condim="3" friction="0.5" selfcollide="none"/>
+      <contact condim="3" friction="{TISSUE_FRICTION}" selfcollide="none"/>
       <edge equality="false"/>
       <pin id="{" ".join(map(str, pinned))}"/>
     </flexcomp>
@@ -187,7 +188,7 @@ def indent(
     travel_s = (depth_m + 0.0005) / speed_m_s
     nstep = int(round((travel_s + hold_s) / timestep_s))
     tail = max(1, int(round(0.1 / timestep_s)))
-    forces, counts = np.zeros(tail), np.zeros(tail, dtype=int)
+    forces = np.zeros(tail)
     mujoco.mj_forward(model, data)
     top = data.flexvert_xpos[:, 2] > -1e-9
     wrench = np.zeros(6)
@@ -202,7 +203,6 @@ def indent(
                 mujoco.mj_contactForce(model, data, c, wrench)
                 total += wrench[0]
             forces[step - (nstep - tail)] = total
-            counts[step - (nstep - tail)] = data.ncon
     if not np.isfinite(data.qpos).all():
         raise RuntimeError(f"{indenter.name} at h {block.element_m * 1e3:g} mm diverged")
     return Indentation(
@@ -212,7 +212,7 @@ def indent(
         energy=str(energy),
         contact=contact,
         vertices=model.flex_vertnum[0],
-        contacts=int(counts[-1]),
+        contacts=int(data.ncon),
         force_n=float(forces.mean()),
         force_spread_n=float(forces.max() - forces.min()),
         surface_depth_mm=float(-data.flexvert_xpos[top, 2].min() * 1e3),

@@ -47,7 +47,9 @@ from mjxbite.resources import shipped_head_dir
 __all__ = [
     "ELASTIC_MODEL_TEXT",
     "FLEX_NAME",
+    "FLEX_RADIUS_M",
     "SHIPPED_DEFAULT_DIR",
+    "TISSUE_FRICTION",
     "BuiltHead",
     "ElasticModel",
     "HeadError",
@@ -68,6 +70,10 @@ FLEX_NAME = "head"
 #: touches the flex but still stops a spoon (teeth and bone are hard).
 HEAD_BITS = 1
 SKULL_BITS = 2
+#: The tissue's flex vertex radius (m) and its contact friction (MuJoCo takes the larger of the two
+#: frictions in a contact, or the one of higher priority).
+FLEX_RADIUS_M = 0.001
+TISSUE_FRICTION = 0.5
 
 
 class HeadError(Error, ValueError):
@@ -182,10 +188,10 @@ def _flexcomp_xml(tets: TetMesh, material: SoftMaterial) -> str:
   <option timestep="0.001" integrator="discrete" solver="CG" iterations="50" tolerance="1e-8"/>
   <visual><global offwidth="1280" offheight="960"/></visual>
   <worldbody>
-    <flexcomp name="{FLEX_NAME}" type="direct" dim="3" dof="full" radius="0.001" mass="{material.mass_kg}"
+    <flexcomp name="{FLEX_NAME}" type="direct" dim="3" dof="full" radius="{FLEX_RADIUS_M}" mass="{material.mass_kg}"
               rgba="0.92 0.74 0.64 0.55" point="{points}" element="{elements}">
       <elasticity young="{material.young_pa}" poisson="{material.poisson}" damping="{material.damping}"/>
-      <contact contype="{HEAD_BITS}" conaffinity="{HEAD_BITS}" condim="3" friction="0.5" selfcollide="none"/>
+      <contact contype="{HEAD_BITS}" conaffinity="{HEAD_BITS}" condim="3" friction="{TISSUE_FRICTION}" selfcollide="none"/>
       <edge equality="false"/>
     </flexcomp>
   </worldbody>
