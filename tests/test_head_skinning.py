@@ -225,3 +225,35 @@ def test_tendons_share_each_bones_total_whatever_their_number():
     assert set(per_tendon.values()) == {1.0}
     with pytest.raises(ValueError, match="tendon normalisation 'per_area'"):
         TendonMaterial(normalisation="per_area")
+
+
+# --- a mesh a few vertices short of its skull contacts ---------------------------------------------------
+
+
+def test_a_mesh_short_of_vertices_for_the_skull_contacts_is_made_again_finer(monkeypatch):
+    """fTetWild's mesh differs between machines, and a coarse head can land a few vertices short of eq. 1's
+    one vertex per contact (CI: 373 contacts, 371 vertices, where this machine's mesh had room): the build
+    raises the target in proportion and meshes again. Here the first mesh's contacts are counted twice, so
+    it is short on every machine; the second mesh's are MuJoCo's own."""
+    from mjxbite.head import build as build_module
+    from mjxbite.head.surface import HeadShape, procedural_head
+
+    calls: list[tuple[int, int]] = []  # (vertices, contacts) per mesh
+
+    def counted_twice_at_first(model, bodies, **kw):
+        contacts, bones = detect_skull_contacts(model, bodies, **kw)
+        if not calls:
+            contacts, bones = np.concatenate([contacts, contacts]), np.concatenate([bones, bones])
+        calls.append((model.nflexvert, len(contacts)))
+        return contacts, bones
+
+    monkeypatch.setattr(build_module, "detect_skull_contacts", counted_twice_at_first)
+    said: list[str] = []
+    surface = procedural_head(HeadShape(grid_step_m=0.004))
+    head = build_module.build_head(surface, HeadOptions(vertices=80), progress=said.append)
+    (first_vertices, first_contacts), (second_vertices, _) = calls
+    assert first_contacts > first_vertices and len(calls) == 2
+    raised = int(np.ceil(1.25 * 80 * first_contacts / first_vertices))
+    assert f"tetrahedralising to ~{raised} vertices (fTetWild)" in said
+    assert any("more contacts than the" in line for line in said)
+    assert head.info["nvertex"] == second_vertices and head.info["nskull_contacts"] <= second_vertices

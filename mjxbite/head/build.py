@@ -296,6 +296,43 @@ def _closed_jaw_positions(model: mujoco.MjModel, points: np.ndarray, bodies: np.
     return np.einsum("nij,nj->ni", data.xmat.reshape(-1, 3, 3)[bodies], local) + data.xpos[bodies]
 
 
+#: How often a build re-meshes finer when the skull makes more contacts than the mesh has vertices.
+MAX_REMESH = 2
+
+
+def _mesh_and_skull_contacts(
+    surface: HeadSurface, skull: SkullShape, options: HeadOptions, say: Callable[[str], None]
+) -> tuple[TetMesh, mujoco.MjSpec, mujoco.MjModel, np.ndarray, np.ndarray]:
+    """Tetrahedralise, add the skull and find its contacts with the flex: (tets, spec, model, contacts,
+    the contacts' bodies).
+
+    Eq. 1 needs a vertex per contact. Near the target a coarse head can be a few vertices short, and
+    fTetWild's mesh (so which side of the line a build lands) differs between machines: then the target
+    is raised, in proportion and with a margin, and the mesh made again, rather than a build that works
+    on one machine failing on the next. The contacts per vertex fall as the mesh is refined.
+    """
+    target = options.vertices
+    for attempt in range(MAX_REMESH + 1):
+        say(f"tetrahedralising to ~{target} vertices (fTetWild)")
+        tets = tetrahedralize(
+            surface.mesh, target, envelope_m=options.envelope_m, mouth=options.mouth, progress=say
+        )
+        spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
+        set_vertex_masses(spec, FLEX_NAME, options.material.mass_kg, options.material.mass_distribution)
+        add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
+        model = spec.compile()
+        skull_bodies = {model.body("skull").id, model.body("mandible").id}
+        # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
+        pieces = any(part.type == "mesh" for part in (*skull.upper, *skull.mandible))
+        contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
+        say(f"skinning: {len(contacts)} skull-flex contacts")
+        if len(contacts) <= tets.nvert or attempt == MAX_REMESH:
+            break  # enough vertices, or injective_nearest says why not
+        target = int(np.ceil(1.25 * target * len(contacts) / tets.nvert))
+        say(f"skinning: more contacts than the {tets.nvert} vertices; meshing again, finer")
+    return tets, spec, model, contacts, bodies
+
+
 def build_head(
     surface: HeadSurface,
     options: HeadOptions | None = None,
@@ -328,21 +365,8 @@ def build_head(
     )
     if turned:
         skull = turn_mandible(skull, turn_deg)
-    say(f"tetrahedralising to ~{options.vertices} vertices (fTetWild)")
-    tets = tetrahedralize(
-        surface.mesh, options.vertices, envelope_m=options.envelope_m, mouth=options.mouth, progress=say
-    )
+    tets, spec, model, contacts, bodies = _mesh_and_skull_contacts(surface, skull, options, say)
     quality = tet_quality(tets)
-
-    spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
-    set_vertex_masses(spec, FLEX_NAME, options.material.mass_kg, options.material.mass_distribution)
-    add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
-    model = spec.compile()
-    skull_bodies = {model.body("skull").id, model.body("mandible").id}
-    # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
-    pieces = any(part.type == "mesh" for part in (*skull.upper, *skull.mandible))
-    contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
-    say(f"skinning: {len(contacts)} skull-flex contacts")
 
     order = proximity_order(contacts, tets.vertices)
     contacts, bodies = contacts[order], bodies[order]
