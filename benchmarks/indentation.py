@@ -66,17 +66,29 @@ INDENTERS = {
 }
 
 
+#: Where the block is held: its bottom face (indentation: the tissue under the contact is compressed),
+#: or its -x end face (a flap, as a lip stands off the jaw: the load near the free end bends it).
+SUPPORTS = ("bottom", "end")
+#: How far from the free end a flap is pressed.
+FLAP_LOAD_FROM_END_M = 0.004
+
+
 @dataclass(frozen=True)
 class Block:
-    """The tissue block: size (x, y, z) in metres, element size in metres."""
+    """The tissue block: size (x, y, z) in metres, element size in metres, and where it is held."""
 
     #: Thin along the capsules' axis (y): a line contact is the same along it, and a thin slab keeps the
     #: fine meshes small enough for Newton on a CPU.
     size_m: tuple[float, float, float] = (0.040, 0.008, 0.016)
     element_m: float = 0.005
+    support: str = "bottom"
+
+    def load_x_m(self) -> float:
+        """Where the indenter presses along x: the centre, or near a flap's free end."""
+        return self.size_m[0] / 2 - FLAP_LOAD_FROM_END_M if self.support == "end" else 0.0
 
     def grid(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Vertices (top face at z = 0), tetrahedra, and the indices of the pinned bottom face."""
+        """Vertices (top face at z = 0), tetrahedra, and the indices of the pinned face."""
         counts = [max(1, round(s / self.element_m)) for s in self.size_m]
         axes = [np.linspace(-s / 2, s / 2, n + 1) for s, n in zip(self.size_m[:2], counts[:2], strict=True)]
         axes.append(np.linspace(-self.size_m[2], 0.0, counts[2] + 1))
@@ -91,7 +103,7 @@ class Block:
         # MuJoCo's flex elements run the other way round from a TetMesh's (the shipped head's all do).
         positive = signed_volumes(xyz, tets) > 0
         tets[positive] = tets[positive][:, [0, 2, 1, 3]]
-        return xyz, tets, index[:, :, 0].ravel()
+        return xyz, tets, (index[0, :, :] if self.support == "end" else index[:, :, 0]).ravel()
 
 
 #: Contact parameters: the spoon's (MuJoCo's defaults), or near-rigid. A MuJoCo contact is a spring whose
@@ -112,8 +124,8 @@ def model_xml(
     contact: str = "hard",
     offset_m: float = 0.0,
 ) -> str:
-    """The block and the indenter (its lowest point 0.5 mm above the top face, ``offset_m`` off the
-    block's centre in x) as MJCF."""
+    """The block and the indenter (its lowest point 0.5 mm above the top face, ``offset_m`` off where
+    the block is loaded in x) as MJCF."""
     xyz, tets, pinned = block.grid()
     volume = np.prod(block.size_m)
     geom = {
@@ -127,7 +139,7 @@ def model_xml(
   <option timestep="{timestep_s}" integrator="discrete" solver="Newton" iterations="200" tolerance="1e-8"
           gravity="0 0 0"/>
   <worldbody>
-    <body name="indenter" mocap="true" pos="{offset_m} 0 {lowest + 0.0005}">
+    <body name="indenter" mocap="true" pos="{block.load_x_m() + offset_m} 0 {lowest + 0.0005}">
       <geom name="indenter" {geom} condim="3" friction="{friction}" {CONTACTS[contact]}/>
     </body>
     <flexcomp name="block" type="direct" dim="3" dof="full" radius="{FLEX_RADIUS_M}"
@@ -147,6 +159,7 @@ class Indentation:
     """One run's result: the force at rest and what the mesh made of the contact."""
 
     indenter: str
+    support: str
     element_mm: float
     offset_mm: float
     energy: str
@@ -207,6 +220,7 @@ def indent(
         raise RuntimeError(f"{indenter.name} at h {block.element_m * 1e3:g} mm diverged")
     return Indentation(
         indenter=indenter.name,
+        support=block.support,
         element_mm=block.element_m * 1e3,
         offset_mm=offset_m * 1e3,
         energy=str(energy),
@@ -231,6 +245,8 @@ def main(argv: list[str] | None = None) -> None:
     )
     parser.add_argument("--sizes-mm", default="8,4,2", help="element sizes, coarse to fine")
     parser.add_argument("--depth-mm", type=float, default=3.0)
+    parser.add_argument("--support", default="bottom", choices=SUPPORTS, help="the face that is pinned")
+    parser.add_argument("--block-mm", default="40,8,16", help="the block's size x,y,z")
     parser.add_argument("--energy", default="stvk", choices=[str(e) for e in ElasticModel])
     parser.add_argument("--contact", default="hard", choices=list(CONTACTS))
     parser.add_argument("--timestep", type=float, default=1e-3)
@@ -244,7 +260,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, help="CSV to append each run to")
     args = parser.parse_args(argv)
     depth_m = args.depth_mm * 1e-3
-    fields = ["depth_mm", *Indentation.__dataclass_fields__]
+    block_m = tuple(float(x) * 1e-3 for x in args.block_mm.split(","))
+    if len(block_m) != 3:
+        parser.error(f"--block-mm {args.block_mm!r}: give the block's x,y,z size in mm")
+    fields = ["depth_mm", "block_mm", *Indentation.__dataclass_fields__]
     for name in args.indenters.split(","):
         indenter = INDENTERS[name]
         previous = None
@@ -253,7 +272,7 @@ def main(argv: list[str] | None = None) -> None:
             timestep = args.timestep * min(1.0, size / 0.004)
             results = [
                 indent(
-                    Block(element_m=size),
+                    Block(block_m, size, args.support),
                     indenter,
                     depth_m,
                     ElasticModel(args.energy),
@@ -282,7 +301,9 @@ def main(argv: list[str] | None = None) -> None:
                     writer = csv.DictWriter(fh, fieldnames=fields)
                     if new:
                         writer.writeheader()
-                    writer.writerows({"depth_mm": args.depth_mm, **r.__dict__} for r in results)
+                    writer.writerows(
+                        {"depth_mm": args.depth_mm, "block_mm": args.block_mm, **r.__dict__} for r in results
+                    )
 
 
 if __name__ == "__main__":
