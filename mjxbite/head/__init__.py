@@ -35,6 +35,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
         "check_head",
         "lip_gap_m",
     ),
+    "refine": ("refine_mouth",),
     "skinning": (
         "SkinningError",
         "TendonMaterial",

@@ -10,6 +10,7 @@
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44] [--attempts 3 | --no-check]
     python -m mjxbite.head check DIR
+    python -m mjxbite.head refine DIR --out DIR2 --max-edge-mm 7 [--radius-mm 30] [--depth-mm 0]
     python -m mjxbite.head inspect --mesh PATH [--preview PNG] [--units m --up y --forward z --mouth X,Y,Z]
 
 Without ``--skull`` the procedural skull is fitted. ``--skull`` / ``--jaw`` give an upper skull and a
@@ -40,12 +41,17 @@ element can stay inverted (heads built before 2026-12-16, the shipped one among 
 ``--attempts`` builds (fTetWild's mesh differs per build); the last build is written either way, and
 the exit status is the check's.
 
+``refine`` bisects a built head's elements near the lips (and along the cavity with ``--depth-mm``)
+until none there has an edge over ``--max-edge-mm``, keeping its surface, skinning and labels
+(``mjxbite.head.refine``): the lips' force falls with their element size (docs/convergence.md).
+
 Only parses arguments and calls library functions; user errors print one ``error: ...`` line and exit 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 from dataclasses import replace
@@ -217,6 +223,23 @@ def _parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="simulate a head folder at rest and through a jaw cycle")
     c.add_argument("dir", help="head folder")
 
+    r = sub.add_parser("refine", help="refine a head folder's elements at the lips (and cavity), same shape")
+    r.add_argument("dir", help="head folder to refine")
+    r.add_argument("--out", required=True, help="output folder (a new one: the source stays as it is)")
+    r.add_argument(
+        "--max-edge-mm",
+        type=finite_float,
+        required=True,
+        help="longest edge left there (7: docs/convergence.md)",
+    )
+    r.add_argument("--radius-mm", type=finite_float, default=30.0, help="around the lip centre (default 30)")
+    r.add_argument(
+        "--depth-mm",
+        type=finite_float,
+        default=0.0,
+        help="also along the mouth's axis this far behind the lips, where the bowl presses (default 0)",
+    )
+
     i = sub.add_parser(
         "inspect", help="what a mesh looks like before a build: units, parts, holes, up, forward, mouth"
     )
@@ -352,6 +375,33 @@ def _check(args: argparse.Namespace) -> int:
     return _report(head, check_head(head, progress=progress))
 
 
+def _refine(args: argparse.Namespace) -> int:
+    from mjxbite.head.refine import refine_mouth
+
+    source, out = Path(args.dir), Path(args.out)
+    if out.resolve() == source.resolve():
+        raise HeadError(f"--out {out} is the head being refined: write the refined head to a new folder")
+    head = load_head(source)
+    refined = refine_mouth(
+        head,
+        max_edge_m=args.max_edge_mm / 1000.0,
+        radius_m=args.radius_mm / 1000.0,
+        depth_m=args.depth_mm / 1000.0,
+    )
+    write_head(refined, out)
+    if (source / "surface.stl").is_file():  # the surface is unchanged: new vertices sit on its facets
+        shutil.copyfile(source / "surface.stl", out / "surface.stl")
+    _say(
+        f"refined {source}: {head.info['nvertex']} -> {refined.info['nvertex']} vertices, "
+        f"{refined.info['ntet']} tets; wrote {out}"
+    )
+    _say(
+        "a finer head may need more solver iterations: if a sweep's first step warns, set "
+        "scene.iterations = 200 (docs/convergence.md)"
+    )
+    return 0
+
+
 def _report(head: BuiltHead, result: HeadCheck) -> int:
     """Print the check's table, its verdict and hints on what to change; 0 if it passed, else 1."""
     from mjxbite.head.check import MAX_REST_SAG_M, MIN_LIP_OPENING_M
@@ -399,7 +449,7 @@ def _report(head: BuiltHead, result: HeadCheck) -> int:
 @handle_errors  # a user error (mjxbite.errors.Error) is one line "error: ..." and exit 2; a bug, a traceback
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    return {"build": _build, "check": _check, "inspect": _inspect}[args.command](args)
+    return {"build": _build, "check": _check, "inspect": _inspect, "refine": _refine}[args.command](args)
 
 
 if __name__ == "__main__":

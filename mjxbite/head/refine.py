@@ -1,33 +1,35 @@
-"""Refine a head folder's tetrahedra where the spoon touches (the lips, optionally the cavity), keeping its
-shape, skinning and labels.
+"""Refine a head's tetrahedra where the spoon touches (the lips, optionally the cavity), keeping its
+shape, skinning and labels: ``python -m mjxbite.head refine DIR --out OUT --max-edge-mm 7``.
 
-The block study of docs/convergence.md ("A block of tissue") predicts that the lips' force converges
-once their elements are no larger than the spoon rim's contact patch (about 4 mm for the box spoon).
-fTetWild cannot build that on this surface, so this script refines a built head instead: longest-edge
-bisection of every element with its centroid within ``--radius-mm`` of the lip centre (the mouth
-frame's origin; with ``--depth-mm``, of the mouth's axis from there that far back into the cavity, where
-the bowl touches) until none there has an edge longer than ``--max-edge-mm``. A bisected edge splits
-every element around it, so the mesh stays conforming; new vertices sit on edge midpoints, so the
-surface keeps its facets (the shape does not change), and the old vertices keep their indices, their
-skin tendons and their lip labels. The vertex masses are shared again as the head's material says.
-
-    python benchmarks/refine_lips.py .convheads/v366 .convheads/v366lip7 --max-edge-mm 7
-    python benchmarks/refine_lips.py .convheads/v366 .convheads/v366cav10 --max-edge-mm 10 --depth-mm 80
+The lips' force falls with their element size long after a compressed block's has converged: a lip is a
+flap that the spoon bends, and linear tetrahedra are too stiff in bending until several lie through the
+thickness (docs/convergence.md, "A block of tissue" and "A lip is a flap"). fTetWild cannot grade a mesh
+that finely at the mouth, so a built head is refined instead: longest-edge bisection of every element
+with its centroid within ``radius_m`` of the lip centre (the mouth frame's origin; with ``depth_m``, of
+the mouth's axis from there that far back into the cavity, where the bowl touches) until none there has
+an edge longer than ``max_edge_m``. A bisected edge splits every element around it, so the mesh stays
+conforming; new vertices sit on edge midpoints, so the surface keeps its facets (the shape does not
+change), and the old vertices keep their indices, their skin tendons and their lip labels. The vertex
+masses are shared again as the head's material says.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import re
-from pathlib import Path
+from dataclasses import asdict
 
 import mujoco
 import numpy as np
 
-from mjxbite.head.build import FLEX_NAME, BuiltHead, SoftMaterial, compile_model, load_head, write_head
+from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadError, SoftMaterial, compile_model
 from mjxbite.head.mass import set_vertex_masses
-from mjxbite.head.tetra import TET_EDGES
+from mjxbite.head.tetra import TET_EDGES, TetMesh, tet_quality
+
+__all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth"]
+
+#: A refinement that would pass this many vertices stops with an error: a bound of a few mm over a wide
+#: region makes hundreds of thousands, more than any engine steps at a usable rate.
+MAX_REFINED_VERTICES = 50_000
 
 
 def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
@@ -37,11 +39,18 @@ def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
     return np.linalg.norm(offset, axis=1)
 
 
-def bisect_region(
-    vertices: np.ndarray, tets: np.ndarray, depth_m: float, radius_m: float, max_edge_m: float
+def bisect_near_mouth(
+    vertices: np.ndarray,
+    tets: np.ndarray,
+    *,
+    max_edge_m: float,
+    radius_m: float,
+    depth_m: float = 0.0,
+    max_vertices: int = MAX_REFINED_VERTICES,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Longest-edge bisection of the elements within ``radius_m`` of the mouth's axis (lip centre to
-    ``depth_m`` behind it) until their edges are <= ``max_edge_m``."""
+    ``depth_m`` behind it, in the mouth frame) until their edges are <= ``max_edge_m``; (vertices, tets),
+    the given ones first and unchanged in order."""
     verts = [tuple(v) for v in vertices]
     tets = [list(t) for t in tets]
     while True:
@@ -54,6 +63,11 @@ def bisect_region(
         length = np.linalg.norm(xyz[edges[:, 0]] - xyz[edges[:, 1]], axis=1)
         if length.max() <= max_edge_m:
             break
+        if len(verts) > max_vertices:
+            raise HeadError(
+                f"refining to {1000 * max_edge_m:g} mm within {1000 * radius_m:g} mm of the mouth passes "
+                f"{max_vertices:,} vertices; pass a larger --max-edge-mm or a smaller --radius-mm"
+            )
         # One pass splits the longest edges that share no element, longest first.
         order = np.argsort(-length)
         touched: set[int] = set()
@@ -76,15 +90,29 @@ def bisect_region(
     return np.asarray(verts), np.asarray(tets)
 
 
-def refine_head(head: BuiltHead, radius_m: float, max_edge_m: float, depth_m: float = 0.0) -> BuiltHead:
-    """``head`` with its elements near the lips (and the mouth's axis to ``depth_m``) bisected (module
-    docstring)."""
+def refine_mouth(
+    head: BuiltHead, *, max_edge_m: float, radius_m: float = 0.03, depth_m: float = 0.0
+) -> BuiltHead:
+    """``head`` with its elements near the lips (and the mouth's axis to ``depth_m``) bisected until no
+    edge there is longer than ``max_edge_m`` (module docstring); ``head.json`` records it as
+    ``lip_refinement`` with the new counts and element quality."""
+    for name, value, ok in (
+        ("--max-edge-mm", max_edge_m, max_edge_m > 0),
+        ("--radius-mm", radius_m, radius_m > 0),
+        ("--depth-mm", depth_m, depth_m >= 0),
+    ):
+        if not ok:
+            raise HeadError(
+                f"{name} {1000 * value:g} must be {'positive' if name != '--depth-mm' else '0 or more'}"
+            )
     spec = head.spec()
     flex = spec.flex(FLEX_NAME)
     names = list(flex.vertbody)
     vertices = np.array([spec.body(name).pos for name in names])
     tets = np.asarray(flex.elem).reshape(-1, 4)
-    new_vertices, new_tets = bisect_region(vertices, tets, depth_m, radius_m, max_edge_m)
+    new_vertices, new_tets = bisect_near_mouth(
+        vertices, tets, max_edge_m=max_edge_m, radius_m=radius_m, depth_m=depth_m
+    )
     # The new vertex bodies go into the MJCF text after the old ones: MjSpec would append them after the
     # skull and mandible, which would put the jaw's degree of freedom among the vertices'.
     template = re.search(rf'<body name="{names[0]}" pos="[^"]*">.*?</body>', head.xml, re.S).group(0)
@@ -93,17 +121,17 @@ def refine_head(head: BuiltHead, radius_m: float, max_edge_m: float, depth_m: fl
         "\n    "
         + re.sub(
             rf'<body name="{names[0]}" pos="[^"]*">',
-            f'<body name="head_{i}" pos="{x:.7g} {y:.7g} {z:.7g}">',
+            f'<body name="{FLEX_NAME}_{i}" pos="{x:.7g} {y:.7g} {z:.7g}">',
             template,
         )
         for i, (x, y, z) in enumerate(new_vertices[len(names) :], start=len(names))
     )
     last = re.search(rf'<body name="{names[-1]}" pos="[^"]*">.*?</body>', head.xml, re.S)
     xml = head.xml[: last.end()] + bodies + head.xml[last.end() :]
-    all_names = names + [f"head_{i}" for i in range(len(names), len(new_vertices))]
-    xml = re.sub(r'(<flex name="head"[^>]*?) body="[^"]*"', rf'\1 body="{" ".join(all_names)}"', xml)
+    all_names = names + [f"{FLEX_NAME}_{i}" for i in range(len(names), len(new_vertices))]
+    xml = re.sub(rf'(<flex name="{FLEX_NAME}"[^>]*?) body="[^"]*"', rf'\1 body="{" ".join(all_names)}"', xml)
     xml = re.sub(
-        r'(<flex name="head"[^>]*?) element="[^"]*"',
+        rf'(<flex name="{FLEX_NAME}"[^>]*?) element="[^"]*"',
         rf'\1 element="{" ".join(map(str, new_tets.ravel()))}"',
         xml,
     )
@@ -117,6 +145,7 @@ def refine_head(head: BuiltHead, radius_m: float, max_edge_m: float, depth_m: fl
         "nvertex": len(new_vertices),
         "ntet": len(new_tets),
         "nv": int(model.nv),
+        "quality": asdict(tet_quality(TetMesh(new_vertices, new_tets))),
         "lip_refinement": {
             "radius_m": radius_m,
             "depth_m": depth_m,
@@ -124,31 +153,4 @@ def refine_head(head: BuiltHead, radius_m: float, max_edge_m: float, depth_m: fl
             "from_vertices": len(names),
         },
     }
-    return BuiltHead(spec.to_xml(), info)
-
-
-def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
-    parser.add_argument("source", type=Path, help="head folder to refine")
-    parser.add_argument("out", type=Path, help="head folder to write")
-    parser.add_argument("--max-edge-mm", type=float, default=6.0)
-    parser.add_argument("--radius-mm", type=float, default=30.0, help="around the lip centre (or the axis)")
-    parser.add_argument(
-        "--depth-mm",
-        type=float,
-        default=0.0,
-        help="refine along the mouth's axis this far behind the lips too (where the bowl touches the cavity)",
-    )
-    args = parser.parse_args(argv)
-    head = refine_head(
-        load_head(args.source), args.radius_mm * 1e-3, args.max_edge_mm * 1e-3, args.depth_mm * 1e-3
-    )
-    write_head(head, args.out)
-    print(f"{args.out}: {head.info['nvertex']} vertices, {head.info['ntet']} elements")
-    print(json.dumps(head.info["lip_refinement"]))
-
-
-if __name__ == "__main__":
-    main()
+    return BuiltHead(spec.to_xml(), info, head.surface)

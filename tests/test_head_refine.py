@@ -1,0 +1,116 @@
+"""Refining a head where the spoon touches (``mjxbite.head.refine``, ``python -m mjxbite.head refine``):
+the elements near the lips get short edges, and the shape, skinning, labels and mass stay."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import mujoco
+import numpy as np
+import pytest
+import trimesh
+
+from mjxbite.head import FLEX_NAME, HeadError, compile_model, default_head, refine_mouth
+from mjxbite.head import __main__ as head_cli
+from mjxbite.head.build import SHIPPED_DEFAULT_DIR
+from mjxbite.head.refine import bisect_near_mouth
+from mjxbite.head.tetra import TET_EDGES, TetMesh, signed_volumes
+
+MAX_EDGE_M = 0.010
+RADIUS_M = 0.030
+
+
+def _mesh(head) -> TetMesh:
+    spec = head.spec()
+    flex = spec.flex(FLEX_NAME)
+    vertices = np.array([spec.body(name).pos for name in flex.vertbody])
+    return TetMesh(vertices, np.asarray(flex.elem).reshape(-1, 4))
+
+
+def _boundary_area(mesh: TetMesh) -> float:
+    corners = mesh.vertices[mesh.boundary_faces()]
+    return float(
+        np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1).sum()
+        / 2
+    )
+
+
+@pytest.fixture(scope="module")
+def refined():
+    head = default_head()
+    return head, refine_mouth(head, max_edge_m=MAX_EDGE_M, radius_m=RADIUS_M)
+
+
+def test_elements_near_the_lips_get_short_edges_and_the_old_vertices_stay(refined):
+    head, fine = refined
+    before, after = _mesh(head), _mesh(fine)
+    assert after.nvert == fine.info["nvertex"] > 2 * before.nvert
+    assert np.array_equal(after.vertices[: before.nvert], before.vertices)
+    near = np.linalg.norm(after.vertices[after.tets].mean(axis=1), axis=1) < RADIUS_M
+    ends = after.vertices[after.tets[near][:, TET_EDGES]]
+    assert np.linalg.norm(ends[..., 0, :] - ends[..., 1, :], axis=-1).max() <= MAX_EDGE_M
+    info = fine.info["lip_refinement"]
+    assert info == {
+        "radius_m": RADIUS_M,
+        "depth_m": 0.0,
+        "max_edge_m": MAX_EDGE_M,
+        "from_vertices": before.nvert,
+    }
+
+
+def test_the_shape_is_the_same_and_the_mesh_conforming(refined):
+    head, fine = refined
+    before, after = _mesh(head), _mesh(fine)
+    # bisection splits elements: the volume is the same, every element keeps its orientation
+    # (new vertices are written to 7 digits, as every vertex is: the midpoints are that close)
+    assert np.abs(signed_volumes(after.vertices, after.tets)).sum() == pytest.approx(
+        np.abs(signed_volumes(before.vertices, before.tets)).sum(), rel=1e-6
+    )
+    sign = np.sign(signed_volumes(before.vertices, before.tets))
+    assert (sign == sign[0]).all() and (np.sign(signed_volumes(after.vertices, after.tets)) == sign[0]).all()
+    faces = np.sort(after.tets[:, [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]].reshape(-1, 3), axis=1)
+    _, count = np.unique(faces, axis=0, return_counts=True)
+    assert count.max() == 2  # no face among three elements; a hanging node would add boundary area:
+    assert _boundary_area(after) == pytest.approx(_boundary_area(before), rel=1e-6)
+
+
+def test_skinning_labels_and_mass_stay_and_it_steps_without_warnings(refined):
+    head, fine = refined
+    for key in ("ntendon", "ntendon_mandible", "upper_lip_vertices", "lower_lip_vertices", "material"):
+        assert fine.info[key] == head.info[key]
+    model = compile_model(fine.spec())
+    assert model.ntendon == head.info["ntendon"] and model.nv == fine.info["nv"]
+    flex_bodies = [model.body(f"{FLEX_NAME}_{i}").id for i in range(fine.info["nvertex"])]
+    assert model.body_mass[flex_bodies].sum() == pytest.approx(head.info["material"]["mass_kg"], rel=1e-5)
+    model.opt.iterations = 200
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, nstep=50)
+    assert np.isfinite(data.qpos).all() and not any(w.number for w in data.warning)
+
+
+def test_bad_bounds_and_a_runaway_refinement_are_named():
+    head = default_head()
+    with pytest.raises(HeadError, match="--max-edge-mm -1 must be positive"):
+        refine_mouth(head, max_edge_m=-0.001)
+    with pytest.raises(HeadError, match="--depth-mm -5 must be 0 or more"):
+        refine_mouth(head, max_edge_m=0.01, depth_m=-0.005)
+    mesh = _mesh(head)
+    with pytest.raises(HeadError, match="passes 400 vertices; pass a larger --max-edge-mm"):
+        bisect_near_mouth(mesh.vertices, mesh.tets, max_edge_m=0.002, radius_m=RADIUS_M, max_vertices=400)
+
+
+def test_cli_refines_a_head_folder_and_refuses_to_overwrite_it(tmp_path, capsys):
+    source, out = tmp_path / "built", tmp_path / "lips10"
+    source.mkdir()
+    for name in ("head.xml", "head.json"):
+        shutil.copyfile(SHIPPED_DEFAULT_DIR / name, source / name)
+    trimesh.creation.box(extents=(0.2, 0.15, 0.25)).export(source / "surface.stl")  # a built folder has one
+    argv = ["refine", str(source), "--out", str(out), "--max-edge-mm", "10"]
+    assert head_cli.main(argv) == 0
+    info = json.loads((out / "head.json").read_text())
+    assert info["lip_refinement"]["max_edge_m"] == pytest.approx(0.010) and info["nvertex"] > 366
+    assert (out / "surface.stl").read_bytes() == (source / "surface.stl").read_bytes()
+    assert "refined" in capsys.readouterr().out
+    assert head_cli.main(["refine", str(out), "--out", str(out), "--max-edge-mm", "10"]) == 2
+    assert "write the refined head to a new folder" in capsys.readouterr().err
