@@ -14,7 +14,7 @@ import trimesh
 from mjxbite.head import FLEX_NAME, HeadError, compile_model, default_head, refine_mouth
 from mjxbite.head import __main__ as head_cli
 from mjxbite.head.build import SHIPPED_DEFAULT_DIR
-from mjxbite.head.refine import bisect_near_mouth
+from mjxbite.head.refine import bisect_near_mouth, tet_mesh_of
 from mjxbite.head.tetra import TET_EDGES, TetMesh, signed_volumes
 
 MAX_EDGE_M = 0.010
@@ -22,18 +22,11 @@ RADIUS_M = 0.030
 
 
 def _mesh(head) -> TetMesh:
-    spec = head.spec()
-    flex = spec.flex(FLEX_NAME)
-    vertices = np.array([spec.body(name).pos for name in flex.vertbody])
-    return TetMesh(vertices, np.asarray(flex.elem).reshape(-1, 4))
+    return tet_mesh_of(head.spec())
 
 
 def _boundary_area(mesh: TetMesh) -> float:
-    corners = mesh.vertices[mesh.boundary_faces()]
-    return float(
-        np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1).sum()
-        / 2
-    )
+    return trimesh.Trimesh(mesh.vertices, mesh.boundary_faces(), process=False).area
 
 
 @pytest.fixture(scope="module")

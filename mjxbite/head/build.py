@@ -311,6 +311,8 @@ def _mesh_and_skull_contacts(
     is raised, in proportion and with a margin, and the mesh made again, rather than a build that works
     on one machine failing on the next. The contacts per vertex fall as the mesh is refined.
     """
+    # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
+    pieces = any(part.type == "mesh" for part in (*skull.upper, *skull.mandible))
     target = options.vertices
     for attempt in range(MAX_REMESH + 1):
         say(f"tetrahedralising to ~{target} vertices (fTetWild)")
@@ -322,8 +324,6 @@ def _mesh_and_skull_contacts(
         add_skull(spec, skull, surface.rest_jaw_deg, collision_bits=HEAD_BITS)
         model = spec.compile()
         skull_bodies = {model.body("skull").id, model.body("mandible").id}
-        # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
-        pieces = any(part.type == "mesh" for part in (*skull.upper, *skull.mandible))
         contacts, bodies = detect_skull_contacts(model, skull_bodies, one_per_element=pieces)
         say(f"skinning: {len(contacts)} skull-flex contacts")
         if len(contacts) <= tets.nvert or attempt == MAX_REMESH:

@@ -25,11 +25,18 @@ from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadError, SoftMaterial, co
 from mjxbite.head.mass import set_vertex_masses
 from mjxbite.head.tetra import TET_EDGES, TetMesh, tet_quality
 
-__all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth"]
+__all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth", "tet_mesh_of"]
 
 #: A refinement that would pass this many vertices stops with an error: a bound of a few mm over a wide
 #: region makes hundreds of thousands, more than any engine steps at a usable rate.
 MAX_REFINED_VERTICES = 50_000
+
+
+def tet_mesh_of(spec: mujoco.MjSpec) -> TetMesh:
+    """The head's flex as a TetMesh: its vertex bodies' rest positions and its elements."""
+    flex = spec.flex(FLEX_NAME)
+    vertices = np.array([spec.body(name).pos for name in flex.vertbody])
+    return TetMesh(vertices, np.asarray(flex.elem).reshape(-1, 4))
 
 
 def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
@@ -96,22 +103,18 @@ def refine_mouth(
     """``head`` with its elements near the lips (and the mouth's axis to ``depth_m``) bisected until no
     edge there is longer than ``max_edge_m`` (module docstring); ``head.json`` records it as
     ``lip_refinement`` with the new counts and element quality."""
-    for name, value, ok in (
-        ("--max-edge-mm", max_edge_m, max_edge_m > 0),
-        ("--radius-mm", radius_m, radius_m > 0),
-        ("--depth-mm", depth_m, depth_m >= 0),
+    for name, value, ok, must in (
+        ("--max-edge-mm", max_edge_m, max_edge_m > 0, "positive"),
+        ("--radius-mm", radius_m, radius_m > 0, "positive"),
+        ("--depth-mm", depth_m, depth_m >= 0, "0 or more"),
     ):
         if not ok:
-            raise HeadError(
-                f"{name} {1000 * value:g} must be {'positive' if name != '--depth-mm' else '0 or more'}"
-            )
+            raise HeadError(f"{name} {1000 * value:g} must be {must}")
     spec = head.spec()
-    flex = spec.flex(FLEX_NAME)
-    names = list(flex.vertbody)
-    vertices = np.array([spec.body(name).pos for name in names])
-    tets = np.asarray(flex.elem).reshape(-1, 4)
+    names = list(spec.flex(FLEX_NAME).vertbody)
+    mesh = tet_mesh_of(spec)
     new_vertices, new_tets = bisect_near_mouth(
-        vertices, tets, max_edge_m=max_edge_m, radius_m=radius_m, depth_m=depth_m
+        mesh.vertices, mesh.tets, max_edge_m=max_edge_m, radius_m=radius_m, depth_m=depth_m
     )
     # The new vertex bodies go into the MJCF text after the old ones: MjSpec would append them after the
     # skull and mandible, which would put the jaw's degree of freedom among the vertices'.
