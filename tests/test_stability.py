@@ -96,6 +96,7 @@ def test_cpu_labels_ill_conditioned_model(overrides):
     assert r.status.tolist() == [Status.WARNING, Status.WARNING]
     assert r.failed_step.tolist() == [0, 0]
     assert all("mjWARN_INERTIA" in m for m in r.messages)
+    assert all("raise scene.iterations" in m and "scene.timestep_s" in m for m in r.messages)  # the fix
 
 
 # ---- input errors: d = 120 mm is past the default head's 105 mm oral cavity ----
@@ -167,4 +168,4 @@ def test_warp_refuses_a_model_c_mujoco_rejects_at_step_0():
     r = WarpEngine(device="cpu").run(scene, _plan(scene, n=50))
     assert r.status.tolist() == [Status.WARNING, Status.WARNING]
     assert r.failed_step.tolist() == [0, 0]
-    assert all("mjWARN_INERTIA" in m and "not run" in m for m in r.messages)
+    assert all("mjWARN_INERTIA" in m and "not run" in m and "scene.iterations" in m for m in r.messages)

@@ -224,12 +224,24 @@ def loop_step(
     return record, load, clock
 
 
+#: What a user can do about a MuJoCo warning, where the warning alone does not say.
+WARNING_FIXES = {
+    "mjWARN_INERTIA": "the flex's implicit M+K solve did not converge: raise scene.iterations (a head "
+    "refined past ~2,000 vertices needs 200, docs/convergence.md) or lower scene.timestep_s",
+}
+
+
+def _with_fixes(text: str, names: list[str]) -> str:
+    fixes = [WARNING_FIXES[name] for name in names if name in WARNING_FIXES]
+    return f"{text} ({'; '.join(fixes)})" if fixes else text
+
+
 def warning_message(counts: np.ndarray, step: int) -> str:
     """The label of a trajectory whose MuJoCo warning counters (mjNWARNING,) rose at ``step``."""
     import mujoco
 
     names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(counts)]
-    return f"MuJoCo warning {', '.join(names)} at step {step}"
+    return _with_fixes(f"MuJoCo warning {', '.join(names)} at step {step}", names)
 
 
 def probe_model_warnings(scene: Scene, controls, steps: int = 2) -> str | None:
@@ -249,7 +261,7 @@ def probe_model_warnings(scene: Scene, controls, steps: int = 2) -> str | None:
         mujoco.mj_step(model, data)
         names = [mujoco.mjtWarning(i).name for i, w in enumerate(data.warning) if w.number]
         if names:
-            return f"C MuJoCo raised {', '.join(names)} at step {t} on this model"
+            return _with_fixes(f"C MuJoCo raised {', '.join(names)} at step {t} on this model", names)
     return None
 
 
