@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # GPU runs on the lent device machine (see ../shared/docs/device.md and docs/performance.md).
-# The wheels travel in pieces (.wchunks/, .whl/, .wsmall/, all git-ignored) and are installed into
-# /tmp/site, which survives between calls while the machine stays warm.
+# The packages travel in two calls' carry (.wcall1/, .wcall2/, both git-ignored): warp-lang's warp.so in xz
+# pieces (warpso.part*) and the rest of it (warprest.tar.xz), and mujoco, mujoco-mjx, mujoco-warp and trimesh
+# unpacked from their wheels into one site.tar.xz (12 MB against the wheels' 20); the machine's image already
+# has numpy, h5py, pandas, matplotlib, tqdm, JAX, absl and etils. Head folders for a call travel as
+# heads.tar.xz (into /tmp/heads). /tmp survives between calls while the machine stays warm (30 s):
 #
-#   bash benchmarks/device_session.sh stash            # calls 1 and 2 (carry .wcall1, .wcall2): copy the pieces
-#   bash benchmarks/device_session.sh install smoke bench   # call 3 (carry .wcall3): assemble, install, measure
+#   bash benchmarks/device_session.sh stash            # call 1 (carry .wcall1)
+#   bash benchmarks/device_session.sh install cache-in equiv ...   # call 2 (carry .wcall2, .wcache)
 #   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
 #   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
@@ -19,31 +22,31 @@
 # cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
 # on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
 #
-# Every step logs to $OUT (the device tool brings that folder back).
+# Every step logs to $OUT (the device tool brings that folder back, at most 8 files of it): with
+# PACK=$OUT/NAME.tgz the steps log to /tmp/results instead, packed into that one tarball after each
+# step, so that a call taken back midway still returns what finished.
 set -u
 OUT=${OUT:-/tmp/out}
+PACK=${PACK:-}
+[ -n "$PACK" ] && OUT=/tmp/results/$(basename "$PACK" .tgz)
 mkdir -p "$OUT"
 export PYTHONPATH=/tmp/site:$PWD
 
 for step in "$@"; do
   case "$step" in
     stash)
-      mkdir -p /tmp/stash && cp .wcall*/* .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
+      mkdir -p /tmp/stash && cp .wcall*/* /tmp/stash/
       ls /tmp/stash | wc -l ;;
     install)
-      mkdir -p /tmp/stash /tmp/site && cp .wcall*/* .wchunks/* .whl/* .wsmall/* /tmp/stash/ 2>/dev/null
-      (cd /tmp/stash && if ls warpso.part* >/dev/null 2>&1; then
-          # warp-lang repacked with xz (warp.so alone, and the rest less its examples and tests): 98 MB
-          # instead of the wheel's 149 MB, so that the wheels travel in three calls
-          cat warpso.part* | python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.stdin.buffer), sys.stdout.buffer)" > warp.so \
-            && python3 -c "import tarfile; tarfile.open('warprest.tar.xz').extractall('/tmp/site', filter='tar')" \
-            && mv warp.so /tmp/site/warp/bin/warp.so && rm -f warpso.part* warprest.tar.xz \
-            && echo "warp.so sha256 $(sha256sum /tmp/site/warp/bin/warp.so | cut -c1-64) expected $(cat warp.so.sha256)"
-        else
-          cat warp.part00 warp.part01 warp.part02 > warp_lang-1.19.0-py3-none-manylinux_2_28_x86_64.whl && rm -f warp.part0*
-        fi && python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site ./*.whl) 2>&1 | tail -3
+      mkdir -p /tmp/stash /tmp/site && cp .wcall*/* /tmp/stash/ 2>/dev/null
+      (cd /tmp/stash && cat warpso.part* | python3 -c "import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.stdin.buffer), sys.stdout.buffer)" > warp.so \
+        && python3 -c "import tarfile; [tarfile.open(f).extractall(d, filter='tar') for f, d in \
+(('warprest.tar.xz', '/tmp/site'), ('site.tar.xz', '/tmp/site'), ('heads.tar.xz', '/tmp/heads'))]" \
+        && mv warp.so /tmp/site/warp/bin/warp.so && rm -f warpso.part* warprest.tar.xz site.tar.xz \
+        && echo "warp.so sha256 $(sha256sum /tmp/site/warp/bin/warp.so | cut -c1-64) expected $(cat warp.so.sha256)") 2>&1 | tail -3
+      ls /tmp/heads
       nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUT/gpu.txt"
-      python3 -c "import mujoco, mujoco_warp, warp, jax; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'jax', jax.__version__, jax.devices())" 2>&1 | tail -2 ;;
+      python3 -c "import mujoco, mujoco_warp, warp, jax, mujoco.mjx; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'jax', jax.__version__, jax.devices())" 2>&1 | tail -2 ;;
     cache-in)
       if ls .wcache/wcache.part* >/dev/null 2>&1; then
         mkdir -p ~/.cache && cat .wcache/wcache.part* | tar -C ~/.cache -xzf - && du -sh ~/.cache/warp
@@ -54,11 +57,13 @@ for step in "$@"; do
       python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 2 --steps 300 --reference 2 \
         --cpu-batch 2 --out "$OUT/smoke.json" 2>&1 | grep -v "^Module" | tee "$OUT/smoke.log" | tail -4 ;;
     bench)
-      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes 64,600,2048 --steps 1500 \
-        --solver 50:1e-8,25:1e-8,20:1e-6 --reference 4 --out "$OUT/bench_soft.json" 2>&1 \
+      python3 benchmarks/bench_batch.py --tier mocap --engines warp --batch-sizes "${BENCH_BATCHES:-64,600,2048}" \
+        --steps "${BENCH_STEPS:-1500}" --solver "${BENCH_SOLVER:-50:1e-8,25:1e-8,20:1e-6}" --reference 4 \
+        --out "$OUT/bench_soft.json" 2>&1 \
         | tee "$OUT/bench_soft.log" | grep -E "world-steps|not run|wrote" ;;
     bench-rigid)
-      python3 benchmarks/bench_batch.py --tier rigid --engines mjx,warp --batch-sizes 64,1024,4096 --steps 1500 \
+      python3 benchmarks/bench_batch.py --tier rigid --engines mjx,warp --batch-sizes "${RIGID_BATCHES:-64,1024,4096}" \
+        --steps "${RIGID_STEPS:-1500}" \
         --reference 4 --out "$OUT/bench_rigid.json" 2>&1 | tee "$OUT/bench_rigid.log" \
         | grep -E "world-steps|not run|skipped|wrote" ;;
     full)
@@ -118,8 +123,23 @@ for step in "$@"; do
       tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
       cat "$OUT/${tag}"_*.txt ;;
     equiv)
-      python3 -m pytest -q -m gpu -p no:cacheprovider tests/ 2>&1 | tee "$OUT/equiv_gpu.log" | tail -15 ;;
+      # EQUIV_K: a pytest -k filter (e.g. "not mjx" before MJX-JAX is installed)
+      python3 -m pytest -q -m gpu -p no:cacheprovider ${EQUIV_K:+-k "$EQUIV_K"} tests/ 2>&1 \
+        | tee "$OUT/equiv_gpu${EQUIV_K:+_part}.log" | tail -15 ;;
+    three)
+      # docs/convergence.md's three bites (quick timing, dt 1 ms, CG 200) on MuJoCo Warp for each head
+      # folder in THREE_HEADS, beside the C MuJoCo rows of benchmarks/results/lip_refinement_cpu_2core.csv
+      for dir in ${THREE_HEADS:-}; do
+        name=$(basename "$dir")
+        timeout "${THREE_LIMIT_S:-240}" python3 -m mjxbite.sweep sweeps/quick.toml --set "head.source=\"$dir\"" \
+          --set scene.timestep_s=1e-3 --set scene.iterations=200 --set 'grid.entry_angle_deg=[90, 100, 80]' \
+          --set 'grid.insertion_depth_mm=[70, 80, 50]' --set 'grid.exit_angle_deg=[90, 80, 120]' \
+          --set 'grid.exit_depth_mm=[10, 40, 0]' --engine warp --strict-engine --out "/tmp/three_$name.h5" \
+          --force --no-progress --no-report > "$OUT/three_$name.log" 2>&1
+        python3 benchmarks/store_layout.py "/tmp/three_$name.h5" --csv "$OUT/three_$name.csv" | tail -1
+      done ;;
     *)
       echo "unknown step $step" ;;
   esac
+  [ -n "$PACK" ] && tar -C "$OUT" -czf "$PACK.part" . && mv "$PACK.part" "$PACK"
 done
