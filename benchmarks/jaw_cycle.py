@@ -26,15 +26,14 @@ from test_head_build import ICT_MESH, ICT_MOUTH, ICT_OPTIONS  # noqa: E402
 from test_head_holes import SCAN_OPTIONS, _messy  # noqa: E402
 
 from mjxbite.head import (  # noqa: E402
-    BuiltHead,
     ElasticModel,
     HeadOptions,
     build_head,
     check_head,
     load_surface,
     procedural_head,
+    with_elastic_model,
 )
-from mjxbite.head.build import ELASTIC_MODEL_TEXT  # noqa: E402
 
 
 def _surface(head: str, work: Path):
@@ -48,16 +47,6 @@ def _surface(head: str, work: Path):
     mesh.export(work / "messy_scan.ply")
     surface = load_surface(work / "messy_scan.ply", units="m", up="z", forward="x", rest_jaw_deg=15.0)
     return surface, SCAN_OPTIONS
-
-
-def _with_elastic_model(head: BuiltHead, model: ElasticModel) -> BuiltHead:
-    """``head`` compiled with ``model``: its MJCF's elastic-model text replaced (none for StVK)."""
-    spec = head.spec()
-    for text in [t for t in spec.texts if t.name == ELASTIC_MODEL_TEXT]:
-        spec.delete(text)
-    if model != ElasticModel.STVK:
-        spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(model))
-    return BuiltHead(spec.to_xml(), head.info)
 
 
 def main() -> None:
@@ -86,7 +75,7 @@ def main() -> None:
     for build in range(1, args.builds + 1):
         head = build_head(surface, options)
         for model in models:
-            c = check_head(_with_elastic_model(head, model))
+            c = check_head(with_elastic_model(head, model))
             failed[model] += not c.ok
             print(
                 f"build {build} {model}: {head.info['nvertex']} vertices, "

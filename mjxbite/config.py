@@ -41,6 +41,7 @@ from mjxbite.schema import PARAMETER_NAMES
 from mjxbite.trajectory import TrajectoryTiming, validate_parameters
 from mjxbite.types import (
     BiteMode,
+    ElasticModel,
     EngineName,
     ExitPivot,
     ForceLimit,
@@ -337,9 +338,33 @@ class HeadConfig:
     #: "per_bone_total" (default): tendon_stiffness/damping hold at the shipped head's tendon density and
     #: each bone's total is kept on any mesh; "per_tendon": every tendon gets them (the total grows).
     tendon_normalisation: str = _f(TendonMaterial.normalisation, choices=TENDON_NORMALISATIONS)
+    #: A graded procedural head (source "default"): the surface within ``mouth_radius_mm`` of the mouth
+    #: decimated as a surface of this many vertices would be, the rest to ``vertices`` (0: uniform, as
+    #: shipped). docs/convergence.md's force-study recipe: vertices 1600, mouth_vertices 3000, radius 75.
+    mouth_vertices: int = _f(0, lo=0, hi=100_000)
+    mouth_radius_mm: float = _f(75.0, lo=0.0, lo_open=True)
+    #: Bisect the elements within 30 mm of the lip centre until no edge there is longer (mm; 0: as built).
+    #: For the procedural head and a head folder alike (``mjxbite.head.refine``; docs/convergence.md: 7).
+    lip_max_edge_mm: float = _f(0.0, lo=0.0)
+    #: The tissue's element energy: "built" keeps the head's own (the shipped head's is StVK, new builds'
+    #: Stable Neo-Hookean), "stvk" or "stable_neo_hookean" set it on any head (same mesh): compare heads
+    #: on one energy, which moves the forces up to 3x on a refined head (docs/convergence.md).
+    elastic_model: str = _f("built", choices=("built", *values(ElasticModel)))
 
     def __post_init__(self) -> None:
         _validate_fields(self, "head")
+        if 0 < self.mouth_vertices < 50:
+            raise ConfigError(
+                f"'head.mouth_vertices' {self.mouth_vertices} is below 50 (0: a uniform head)",
+                key="head.mouth_vertices",
+            )
+        if self.mouth_vertices and self.source != "default":
+            raise ConfigError(
+                "'head.mouth_vertices' grades the procedural head (source \"default\"), but head.source is "
+                f"{self.source!r}, a built folder: set mouth_vertices = 0, or build the folder graded "
+                "(python -m mjxbite.head build --mouth-vertices N)",
+                key="head.mouth_vertices",
+            )
 
     def effective_material(self) -> tuple[float, float]:
         """(young_pa, poisson) for MuJoCo 4.x."""

@@ -41,7 +41,7 @@ from mjxbite.readout import (
 )
 from mjxbite.spoon import Spoon, spoon_for
 from mjxbite.trajectory import TrajectoryBatch
-from mjxbite.types import ForceLimit, Integrator, Solver, resolve_integrator, values
+from mjxbite.types import ElasticModel, ForceLimit, Integrator, Solver, resolve_integrator, values
 
 if TYPE_CHECKING:
     from mjxbite.config import SweepConfig
@@ -602,13 +602,24 @@ def controls_for(scene: Scene, plan: TrajectoryBatch) -> Controls:
 
 
 def head_from_config(cfg: SweepConfig) -> BuiltHead:
-    """The config's head (shipped, cached or a built folder) with the config's material and tendons."""
-    from mjxbite.head.build import HeadOptions, SoftMaterial, default_head, load_head
+    """The config's head (shipped, cached or a built folder), refined at the lips if the config says so,
+    with the config's element energy, material and tendons."""
+    from mjxbite.head.build import HeadOptions, SoftMaterial, default_head, load_head, with_elastic_model
     from mjxbite.head.material import with_material
+    from mjxbite.head.refine import refined_head
     from mjxbite.head.skinning import TendonMaterial
+    from mjxbite.head.tetra import MouthRefinement
 
     hc = cfg.head
-    head = default_head(HeadOptions(vertices=hc.vertices)) if hc.source == "default" else load_head(hc.source)
+    if hc.source == "default":
+        mouth = MouthRefinement(hc.mouth_vertices, hc.mouth_radius_mm / 1000.0) if hc.mouth_vertices else None
+        head = default_head(HeadOptions(vertices=hc.vertices, mouth=mouth))
+    else:
+        head = load_head(hc.source)
+    if hc.lip_max_edge_mm > 0:
+        head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0)
+    if hc.elastic_model != "built":
+        head = with_elastic_model(head, ElasticModel(hc.elastic_model))
     young, poisson = hc.effective_material()
     built = head.info["material"].get("mass_distribution", SoftMaterial.mass_distribution)
     material = SoftMaterial(

@@ -116,6 +116,20 @@ class SettleMode(enum.StrEnum):
     ONCE = "once"  # C MuJoCo simulates it once; every world starts from the settled state and its records
 
 
+class ElasticModel(enum.StrEnum):
+    """The soft tissue's element energy (MuJoCo's ``mjsFlex.elastic3d``).
+
+    ``stvk``, Saint Venant-Kirchhoff, is MuJoCo's default: built from edge lengths, so an element's mirror
+    image is as relaxed as the element, and one that closing the jaw crushes inside out can stay so.
+    ``stable_neo_hookean`` (MuJoCo 4's experimental SNH) has a volume term that pushes an inverted element
+    back: on the ICT scan no element stayed crushed (docs/head-model.md, "Known gaps"). Both give the same
+    small-strain material (``SoftMaterial``'s Young's modulus and Poisson's ratio).
+    """
+
+    STVK = "stvk"
+    STABLE_NEO_HOOKEAN = "stable_neo_hookean"
+
+
 class SpoonKind(enum.StrEnum):
     """Which spoon the scene holds (``mjxbite.spoon.SPOONS``, ``docs/spoon.md``)."""
 

@@ -107,3 +107,35 @@ def test_cli_refines_a_head_folder_and_refuses_to_overwrite_it(tmp_path, capsys)
     assert "refined" in capsys.readouterr().out
     assert head_cli.main(["refine", str(out), "--out", str(out), "--max-edge-mm", "10"]) == 2
     assert "write the refined head to a new folder" in capsys.readouterr().err
+
+
+def test_a_config_names_the_refinement_and_the_energy_and_the_scene_gets_them(refined, tmp_path, monkeypatch):
+    """``head.lip_max_edge_mm`` refines the config's head as ``refine_mouth`` does (made once, then read
+    from mjxbite's cache), ``head.elastic_model`` sets the energy on the same mesh, "built" keeps the
+    head's own; a graded procedural head is the procedural source's only."""
+    from mjxbite.config import ConfigError, default_config, with_overrides
+    from mjxbite.head.build import ElasticModel, elastic_model_of
+    from mjxbite.scene import head_from_config, scene_from_config
+
+    monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
+    _, fine = refined
+    cfg = with_overrides(default_config(), {"head.lip_max_edge_mm": 1000 * MAX_EDGE_M})
+    head = head_from_config(cfg)
+    assert head.info["nvertex"] == fine.info["nvertex"] > default_head().info["nvertex"]
+    assert head.info["lip_refinement"]["max_edge_m"] == pytest.approx(MAX_EDGE_M)
+    assert len(list(tmp_path.glob("heads/refined-*/head.json"))) == 1
+    assert head_from_config(cfg).xml == head.xml  # the cached folder, the same mesh
+    assert elastic_model_of(head.spec()) == ElasticModel.STVK  # "built": the shipped head's own
+
+    stiffness = {
+        model: scene_from_config(with_overrides(cfg, {"head.elastic_model": model})).model.flex_stiffness
+        for model in ("built", "stvk", "stable_neo_hookean")
+    }  # the compiled element energies' coefficients
+    assert stiffness["built"].size == stiffness["stable_neo_hookean"].size  # the same refined mesh
+    np.testing.assert_array_equal(stiffness["built"], stiffness["stvk"])
+    assert not np.array_equal(stiffness["stvk"], stiffness["stable_neo_hookean"])
+
+    with pytest.raises(ConfigError, match=r"head.mouth_vertices.*built folder.*--mouth-vertices"):
+        with_overrides(default_config(), {"head.source": str(tmp_path), "head.mouth_vertices": 3000})
+    with pytest.raises(ConfigError, match="below 50"):
+        with_overrides(default_config(), {"head.mouth_vertices": 10})

@@ -21,9 +21,11 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
         "HeadOptions",
         "SoftMaterial",
         "build_head",
+        "cached_head",
         "compile_model",
         "default_head",
         "load_head",
+        "with_elastic_model",
         "write_head",
     ),
     "check": (
@@ -35,7 +37,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
         "check_head",
         "lip_gap_m",
     ),
-    "refine": ("refine_mouth",),
+    "refine": ("refine_mouth", "refined_head"),
     "skinning": (
         "SkinningError",
         "TendonMaterial",

@@ -6,7 +6,6 @@ material, quality, landmarks, source hash) and ``surface.stl`` (the surface it w
 
 from __future__ import annotations
 
-import enum
 import hashlib
 import json
 import shutil
@@ -43,6 +42,7 @@ from mjxbite.head.surface import HeadSurface, procedural_head
 from mjxbite.head.teeth import teeth_geoms
 from mjxbite.head.tetra import MouthRefinement, TetMesh, tet_quality, tetrahedralize
 from mjxbite.resources import shipped_head_dir
+from mjxbite.types import ElasticModel
 
 __all__ = [
     "ELASTIC_MODEL_TEXT",
@@ -57,11 +57,13 @@ __all__ = [
     "SoftMaterial",
     "build_head",
     "compile_model",
+    "cached_head",
     "default_head",
     "elastic_model_of",
     "load_head",
     "neck_cut_normal",
     "neck_cut_vertices",
+    "with_elastic_model",
     "write_head",
 ]
 
@@ -78,20 +80,6 @@ TISSUE_FRICTION = 0.5
 
 class HeadError(Error, ValueError):
     """A head folder or build request that cannot be used; the message names the problem."""
-
-
-class ElasticModel(enum.StrEnum):
-    """The soft tissue's element energy (MuJoCo's ``mjsFlex.elastic3d``).
-
-    ``stvk``, Saint Venant-Kirchhoff, is MuJoCo's default: built from edge lengths, so an element's mirror
-    image is as relaxed as the element, and one that closing the jaw crushes inside out can stay so.
-    ``stable_neo_hookean`` (MuJoCo 4's experimental SNH) has a volume term that pushes an inverted element
-    back: on the ICT scan no element stayed crushed (docs/head-model.md, "Known gaps"). Both give the same
-    small-strain material (``SoftMaterial``'s Young's modulus and Poisson's ratio).
-    """
-
-    STVK = "stvk"
-    STABLE_NEO_HOOKEAN = "stable_neo_hookean"
 
 
 #: ``mjsFlex.elastic3d`` of each model.
@@ -514,14 +502,32 @@ def default_head(
         return load_head(SHIPPED_DEFAULT_DIR)
     meshes = options.skull_meshes.sha256() if options.skull_meshes else ""  # edited files: a new key
     key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}{meshes}".encode()).hexdigest()[:16]
-    folder = _cache_dir() / f"default-{key}"
+    return cached_head(f"default-{key}", lambda: build_head(procedural_head(), options, progress=progress))
+
+
+def cached_head(name: str, make: Callable[[], BuiltHead]) -> BuiltHead:
+    """The head folder ``name`` of mjxbite's cache (``~/.cache/mjxbite`` or ``$MJXBITE_CACHE``), made by
+    ``make`` and written there the first time: fTetWild differs every build, so a machine keeps its first.
+    ``name`` must change with everything ``make`` depends on."""
+    folder = _cache_dir() / name
     if (folder / "head.json").is_file():
         return load_head(folder)
-    head = build_head(procedural_head(), options, progress=progress)
+    head = make()
     tmp = folder.with_name(folder.name + f".tmp{np.random.default_rng().integers(1 << 30)}")
     write_head(head, tmp)
     try:
         tmp.rename(folder)
-    except OSError:  # another process built it meanwhile: use theirs and drop ours
+    except OSError:  # another process made it meanwhile: use theirs and drop ours
         shutil.rmtree(tmp, ignore_errors=True)
     return head
+
+
+def with_elastic_model(head: BuiltHead, model: ElasticModel) -> BuiltHead:
+    """``head`` (same mesh and skinning) with the element energy ``model``: the MJCF's elastic-model text
+    replaced (none for StVK, as heads were written before), ``head.json``'s record with it."""
+    spec = head.spec()
+    for text in [t for t in spec.texts if t.name == ELASTIC_MODEL_TEXT]:
+        spec.delete(text)
+    if model != ElasticModel.STVK:
+        spec.add_text(name=ELASTIC_MODEL_TEXT, data=str(model))
+    return BuiltHead(spec.to_xml(), {**head.info, "elastic_model": str(model)}, head.surface, head.tets)

@@ -15,17 +15,19 @@ masses are shared again as the head's material says.
 
 from __future__ import annotations
 
+import hashlib
 import re
 from dataclasses import asdict
 
 import mujoco
 import numpy as np
 
-from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadError, SoftMaterial, compile_model
+from mjxbite import __version__
+from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadError, SoftMaterial, cached_head, compile_model
 from mjxbite.head.mass import set_vertex_masses
 from mjxbite.head.tetra import TET_EDGES, TetMesh, tet_quality
 
-__all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth", "tet_mesh_of"]
+__all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth", "refined_head", "tet_mesh_of"]
 
 #: A refinement that would pass this many vertices stops with an error: a bound of a few mm over a wide
 #: region makes hundreds of thousands, more than any engine steps at a usable rate.
@@ -157,3 +159,11 @@ def refine_mouth(
         },
     }
     return BuiltHead(spec.to_xml(), info, head.surface)
+
+
+def refined_head(head: BuiltHead, *, max_edge_m: float) -> BuiltHead:
+    """``refine_mouth(head, max_edge_m=...)`` at the lips (the default radius), made once per head and
+    bound and kept in mjxbite's cache: a sweep's config (``head.lip_max_edge_mm``) names the refinement,
+    and refining a 1,600-vertex head to 5 mm takes about a minute."""
+    key = hashlib.sha256(f"{__version__}|{max_edge_m!r}|{head.xml}".encode()).hexdigest()[:16]
+    return cached_head(f"refined-{key}", lambda: refine_mouth(head, max_edge_m=max_edge_m))
