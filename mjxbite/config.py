@@ -370,6 +370,14 @@ class HeadConfig:
         """(young_pa, poisson) for MuJoCo 4.x."""
         return effective_material(self.young_pa, self.poisson, self.material_convention)
 
+    def mouth_refinement(self):
+        """The graded mesh's ``mjxbite.head.tetra.MouthRefinement`` that procedural builds get, or None."""
+        if not self.mouth_vertices:
+            return None
+        from mjxbite.head.tetra import MouthRefinement
+
+        return MouthRefinement(self.mouth_vertices, self.mouth_radius_mm / 1000.0)
+
 
 @dataclass(frozen=True)
 class SceneConfig:

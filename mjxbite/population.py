@@ -14,11 +14,15 @@ import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from mjxbite.config import OptimisationConfig, SweepConfig, with_overrides
 from mjxbite.errors import Error
+
+if TYPE_CHECKING:
+    from mjxbite.head.build import HeadOptions
 
 __all__ = [
     "MATERIAL_PARAMETERS",
@@ -103,22 +107,26 @@ def head_shape(parameters: dict[str, float]):  # -> mjxbite.head.surface.HeadSha
 
 
 def _member_config(base: SweepConfig, folder: str, parameters: dict[str, float]) -> SweepConfig:
-    overrides: dict[str, object] = {"head.source": folder}
+    # a built folder holds the base's graded mesh already (head.mouth_vertices grades procedural builds)
+    overrides: dict[str, object] = {
+        "head.source": folder,
+        "head.mouth_vertices": 0 if folder != "default" else base.head.mouth_vertices,
+    }
     if "young_pa" in parameters:
         overrides["head.young_pa"] = parameters["young_pa"]
     return with_overrides(base, overrides)
 
 
-def _build_one(folder: Path, parameters: dict[str, float], vertices: int, say: Callable[[str], None]) -> None:
-    from mjxbite.head.build import HeadOptions, write_head
+def _build_one(
+    folder: Path, parameters: dict[str, float], options: HeadOptions, say: Callable[[str], None]
+) -> None:
+    from mjxbite.head.build import write_head
     from mjxbite.head.check import build_checked_head
     from mjxbite.head.surface import procedural_head
 
     # A member is checked as `head build` checks (fTetWild's mesh differs per build, a few fail):
     # an unsound head would put its failure into every bite's objective.
-    checked = build_checked_head(
-        procedural_head(head_shape(parameters)), HeadOptions(vertices=vertices), progress=say
-    )
+    checked = build_checked_head(procedural_head(head_shape(parameters)), options, progress=say)
     if not checked.check.ok:
         raise PopulationError(
             f"population head {folder.name} {parameters} failed its check in {checked.builds} builds "
@@ -143,7 +151,9 @@ def build_population(
     folder = Path(heads_dir)
     if pop.heads:
         folder.mkdir(parents=True, exist_ok=True)
-    vertices = pop.vertices or base.head.vertices
+    from mjxbite.head.build import HeadOptions
+
+    options = HeadOptions(vertices=pop.vertices or base.head.vertices, mouth=base.head.mouth_refinement())
     for i, parameters in enumerate(draw_parameters(pop.ranges(), pop.heads, pop.seed)):
         if not set(parameters) - MATERIAL_PARAMETERS:
             # Only the tissue differs: the base head's mesh serves, and no fTetWild build adds its spread.
@@ -156,7 +166,7 @@ def build_population(
             say(
                 f"building head_{i:02d} ({', '.join(f'{k} {v:.4g}' for k, v in parameters.items()) or 'default shape'})"
             )
-            _build_one(head_dir, parameters, vertices, say)
+            _build_one(head_dir, parameters, options, say)
         members.append(
             HeadMember(f"head_{i:02d}", _member_config(base, str(head_dir), parameters), parameters)
         )
@@ -180,7 +190,7 @@ def members_from(base: SweepConfig, stored: list[dict]) -> list[HeadMember]:
                 f"head {entry['name']!r} of this run was {source}, which is gone: the run cannot resume on "
                 "other heads (fTetWild differs every build); restore the folder or start again with --force"
             )
-        cfg = with_overrides(base, {"head.source": source, "head.young_pa": float(entry["young_pa"])})
+        cfg = with_overrides(_member_config(base, source, {}), {"head.young_pa": float(entry["young_pa"])})
         members.append(
             HeadMember(str(entry["name"]), cfg, {k: float(v) for k, v in entry["parameters"].items()})
         )

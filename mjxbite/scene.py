@@ -608,12 +608,10 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
     from mjxbite.head.material import with_material
     from mjxbite.head.refine import refined_head
     from mjxbite.head.skinning import TendonMaterial
-    from mjxbite.head.tetra import MouthRefinement
 
     hc = cfg.head
     if hc.source == "default":
-        mouth = MouthRefinement(hc.mouth_vertices, hc.mouth_radius_mm / 1000.0) if hc.mouth_vertices else None
-        head = default_head(HeadOptions(vertices=hc.vertices, mouth=mouth))
+        head = default_head(HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement()))
     else:
         head = load_head(hc.source)
     if hc.lip_max_edge_mm > 0:

@@ -110,3 +110,23 @@ def test_a_population_objective_is_its_heads_evaluations_combined(tmp_path):
     np.testing.assert_array_equal(again[NAMES].to_numpy(), evaluations[NAMES].to_numpy())
     np.testing.assert_array_equal(_per_head(again), per_head)  # C MuJoCo: the same bites, the same numbers
     np.testing.assert_allclose(mean_candidates["objective"].to_numpy(), per_head.mean(axis=0), rtol=1e-12)
+
+
+def test_a_graded_base_grades_the_members_and_their_folders_are_sources():
+    """A base head graded at the mouth (``head.mouth_vertices``) is built so for each member, whose config
+    then names its folder with no grading of its own (a folder is built already: the config would refuse)."""
+    from mjxbite.config import default_config, with_overrides
+    from mjxbite.population import _member_config, members_from
+
+    base = with_overrides(default_config(), {"head.mouth_vertices": 3000, "head.lip_max_edge_mm": 7})
+    member = _member_config(base, "/heads/head_00", {"young_pa": 3e4})
+    assert (member.head.source, member.head.mouth_vertices, member.head.young_pa) == (
+        "/heads/head_00",
+        0,
+        3e4,
+    )
+    assert member.head.lip_max_edge_mm == 7  # the refinement applies to a folder as well
+    same = _member_config(base, "default", {})  # a member differing in material only keeps the base's mesh
+    assert same.head.mouth_vertices == 3000
+    stored = [{"name": "base", "source": "default", "young_pa": 5e4, "parameters": {}}]
+    assert members_from(base, stored)[0].config.head.mouth_vertices == 3000
