@@ -55,6 +55,9 @@ from mjxbite.types import (
     values,
 )
 
+if typing.TYPE_CHECKING:
+    from mjxbite.head.tetra import MouthRefinement
+
 __all__ = [
     "AGGREGATES",
     "CONSTRAINT_METRICS",
@@ -370,7 +373,7 @@ class HeadConfig:
         """(young_pa, poisson) for MuJoCo 4.x."""
         return effective_material(self.young_pa, self.poisson, self.material_convention)
 
-    def mouth_refinement(self):
+    def mouth_refinement(self) -> MouthRefinement | None:
         """The graded mesh's ``mjxbite.head.tetra.MouthRefinement`` that procedural builds get, or None."""
         if not self.mouth_vertices:
             return None

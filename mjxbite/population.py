@@ -107,11 +107,9 @@ def head_shape(parameters: dict[str, float]):  # -> mjxbite.head.surface.HeadSha
 
 
 def _member_config(base: SweepConfig, folder: str, parameters: dict[str, float]) -> SweepConfig:
-    # a built folder holds the base's graded mesh already (head.mouth_vertices grades procedural builds)
-    overrides: dict[str, object] = {
-        "head.source": folder,
-        "head.mouth_vertices": 0 if folder != "default" else base.head.mouth_vertices,
-    }
+    overrides: dict[str, object] = {"head.source": folder}
+    if folder != "default":  # a built folder holds the base's graded mesh already
+        overrides["head.mouth_vertices"] = 0
     if "young_pa" in parameters:
         overrides["head.young_pa"] = parameters["young_pa"]
     return with_overrides(base, overrides)
@@ -145,14 +143,14 @@ def build_population(
     """Build the population of ``cfg`` into ``heads_dir`` (procedural heads only; the base head and the
     ``meshes`` folders are used where they are, and so is the base head for a member that differs from it
     in material only) and return its members, base first."""
+    from mjxbite.head.build import HeadOptions
+
     pop = cfg.population
     base = cfg.sweep
     members = [HeadMember("base", base, {})] if pop.include_base else []
     folder = Path(heads_dir)
     if pop.heads:
         folder.mkdir(parents=True, exist_ok=True)
-    from mjxbite.head.build import HeadOptions
-
     options = HeadOptions(vertices=pop.vertices or base.head.vertices, mouth=base.head.mouth_refinement())
     for i, parameters in enumerate(draw_parameters(pop.ranges(), pop.heads, pop.seed)):
         if not set(parameters) - MATERIAL_PARAMETERS:
