@@ -8,7 +8,7 @@
 #
 #   bash benchmarks/device_session.sh stash            # call 1 (carry .wcall1)
 #   bash benchmarks/device_session.sh install cache-in equiv ...   # call 2 (carry .wcall2, .wcache)
-#   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch
+#   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch (FULL_WORLDS="0 300")
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
 #   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
 #   bash benchmarks/device_session.sh panel            # the 12-bite panel on MuJoCo Warp and C MuJoCo
@@ -68,13 +68,18 @@ for step in "$@"; do
         | grep -E "world-steps|not run|skipped|wrote" ;;
     full)
       # The results file (hundreds of MB of traces) stays on the machine; its layout, table and report
-      # summary come back.
-      /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
-        --out /tmp/full_factorial.h5 --force --no-progress --report /tmp/report 2>&1 | tee "$OUT/full.log" | tail -25
-      python3 benchmarks/store_layout.py /tmp/full_factorial.h5 --csv "$OUT/full_metrics.csv" > "$OUT/full_layout.txt"
-      tail -1 "$OUT/full_layout.txt"; ls -la /tmp/full_factorial.h5
-      cp /tmp/report/index.md "$OUT/report_index.md" 2>/dev/null
-      cp /tmp/report/force_over_time.png "$OUT/" 2>/dev/null ;;
+      # summary come back. FULL_WORLDS: MuJoCo Warp world counts to run it with, one run each (0: one
+      # world per trajectory; fewer retire and refill, run.warp_worlds).
+      for worlds in ${FULL_WORLDS:-0}; do
+        tag=full; [ "$worlds" = 0 ] || tag=full_w$worlds
+        /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
+          --set run.warp_worlds="$worlds" --out /tmp/$tag.h5 --force --no-progress --report /tmp/report_$tag 2>&1 \
+          | tee "$OUT/$tag.log" | tail -25
+        python3 benchmarks/store_layout.py /tmp/$tag.h5 --csv "$OUT/${tag}_metrics.csv" > "$OUT/${tag}_layout.txt"
+        tail -1 "$OUT/${tag}_layout.txt"; ls -la /tmp/$tag.h5
+        cp /tmp/report_$tag/index.md "$OUT/${tag}_report_index.md" 2>/dev/null
+        cp /tmp/report_$tag/force_over_time.png "$OUT/${tag}_force_over_time.png" 2>/dev/null
+      done ;;
     full-25)
       /usr/bin/time -v python3 -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --strict-engine \
         --set scene.iterations=25 --out /tmp/full_factorial_cg25.h5 --force --no-progress --no-report 2>&1 \
