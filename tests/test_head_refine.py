@@ -60,12 +60,24 @@ def test_the_shape_is_the_same_and_the_mesh_conforming(refined):
     assert np.abs(signed_volumes(after.vertices, after.tets)).sum() == pytest.approx(
         np.abs(signed_volumes(before.vertices, before.tets)).sum(), rel=1e-6
     )
-    sign = np.sign(signed_volumes(before.vertices, before.tets))
-    assert (sign == sign[0]).all() and (np.sign(signed_volumes(after.vertices, after.tets)) == sign[0]).all()
+    vertices, tets = bisect_near_mouth(before.vertices, before.tets, max_edge_m=MAX_EDGE_M, radius_m=RADIUS_M)
+    assert (signed_volumes(before.vertices, before.tets) > 0).all()  # a TetMesh's, whatever MuJoCo wrote
+    assert (signed_volumes(vertices, tets) > 0).all()  # every half keeps its element's orientation
     faces = np.sort(after.tets[:, [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]].reshape(-1, 3), axis=1)
     _, count = np.unique(faces, axis=0, return_counts=True)
     assert count.max() == 2  # no face among three elements; a hanging node would add boundary area:
     assert _boundary_area(after) == pytest.approx(_boundary_area(before), rel=1e-6)
+
+
+def test_every_element_is_split_across_its_longest_edge_so_no_slivers_appear(refined):
+    """Splitting an element across a shorter edge makes slivers (a first version's 10 mm refinement of
+    the shipped head: minimum dihedral angle 1.3 deg, shape quality 0.001); across its longest edge the
+    refined mesh stays as good as fTetWild's (8.1 deg)."""
+    head, fine = refined
+    quality, base = fine.info["quality"], head.info["quality"]
+    assert quality["n_inverted"] == quality["n_degenerate"] == 0
+    assert quality["min_dihedral_deg"] >= 0.9 * base["min_dihedral_deg"]
+    assert quality["min_shape_quality"] >= 0.4 * base["min_shape_quality"]
 
 
 def test_skinning_labels_and_mass_stay_and_it_steps_without_warnings(refined):

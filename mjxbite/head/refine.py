@@ -25,7 +25,7 @@ import numpy as np
 from mjxbite import __version__
 from mjxbite.head.build import FLEX_NAME, BuiltHead, HeadError, SoftMaterial, cached_head, compile_model
 from mjxbite.head.mass import set_vertex_masses
-from mjxbite.head.tetra import TET_EDGES, TetMesh, tet_quality
+from mjxbite.head.tetra import TET_EDGES, TetMesh, positively_oriented, tet_quality
 
 __all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth", "refined_head", "tet_mesh_of"]
 
@@ -38,7 +38,9 @@ def tet_mesh_of(spec: mujoco.MjSpec) -> TetMesh:
     """The head's flex as a TetMesh: its vertex bodies' rest positions and its elements."""
     flex = spec.flex(FLEX_NAME)
     vertices = np.array([spec.body(name).pos for name in flex.vertbody])
-    return TetMesh(vertices, np.asarray(flex.elem).reshape(-1, 4))
+    # MuJoCo orders each element's corners its own way when it compiles, and a compiled head's XML keeps
+    # that order (negative volumes here): a TetMesh's elements are positive.
+    return TetMesh(vertices, positively_oriented(vertices, np.asarray(flex.elem).reshape(-1, 4)))
 
 
 def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
@@ -46,6 +48,20 @@ def _distance_to_axis(points: np.ndarray, depth_m: float) -> np.ndarray:
     offset = points.copy()
     offset[:, 0] -= np.clip(points[:, 0], -depth_m, 0.0)
     return np.linalg.norm(offset, axis=1)
+
+
+def _longest_edges(xyz: np.ndarray, elem: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The mesh's edges (k, 2); each element's six edges as indices into them (m, 6); each element's
+    longest edge; every edge's rank and length. Edges are ranked by (length, first vertex, second vertex):
+    a total order, so that every element around an edge agrees on whether it is their longest."""
+    pairs = np.sort(elem[:, TET_EDGES], axis=2).reshape(-1, 2)
+    edges, of_element = np.unique(pairs, axis=0, return_inverse=True)
+    of_element = of_element.reshape(-1, 6)
+    length = np.linalg.norm(xyz[edges[:, 0]] - xyz[edges[:, 1]], axis=1)
+    rank = np.empty(len(edges), np.int64)
+    rank[np.lexsort((edges[:, 1], edges[:, 0], length))] = np.arange(len(edges))
+    longest = of_element[np.arange(len(elem)), np.argmax(rank[of_element], axis=1)]
+    return edges, of_element, longest, rank, length
 
 
 def bisect_near_mouth(
@@ -59,44 +75,48 @@ def bisect_near_mouth(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Longest-edge bisection of the elements within ``radius_m`` of the mouth's axis (lip centre to
     ``depth_m`` behind it, in the mouth frame) until their edges are <= ``max_edge_m``; (vertices, tets),
-    the given ones first and unchanged in order."""
-    verts = [tuple(v) for v in vertices]
-    tets = [list(t) for t in tets]
+    the given ones first and unchanged in order.
+
+    Every element is split across its own longest edge (Rivara's terminal-edge bisection): an edge is split
+    only once it is the longest of every element around it, reached from an element that needs splitting
+    along ever longer edges. Splitting an element across a shorter edge instead makes slivers (a first
+    version did: minimum dihedral angle 1.7 deg against fTetWild's 8 deg)."""
+    xyz = np.asarray(vertices, np.float64)
+    elem = np.array(tets, np.int64)  # a copy: the caller's elements stay as they are
     while True:
-        xyz = np.asarray(verts)
-        elem = np.asarray(tets)
+        edges, of_element, longest, rank, length = _longest_edges(xyz, elem)
         near = _distance_to_axis(xyz[elem].mean(axis=1), depth_m) < radius_m
-        edges = np.sort(elem[near][:, TET_EDGES].reshape(-1, 2), axis=1)
-        if not len(edges):
+        start = longest[near & (length[longest] > max_edge_m)]
+        if not len(start):
             break
-        length = np.linalg.norm(xyz[edges[:, 0]] - xyz[edges[:, 1]], axis=1)
-        if length.max() <= max_edge_m:
-            break
-        if len(verts) > max_vertices:
+        if len(xyz) > max_vertices:
             raise HeadError(
                 f"refining to {1000 * max_edge_m:g} mm within {1000 * radius_m:g} mm of the mouth passes "
                 f"{max_vertices:,} vertices; pass a larger --max-edge-mm or a smaller --radius-mm"
             )
-        # One pass splits the longest edges that share no element, longest first.
-        order = np.argsort(-length)
-        touched: set[int] = set()
-        around: dict[tuple[int, int], list[int]] = {}
-        for index, tet in enumerate(tets):
-            for a, b in TET_EDGES:
-                around.setdefault(tuple(sorted((tet[a], tet[b]))), []).append(index)
-        for a, b in edges[order][length[order] > max_edge_m]:
-            owners = around[(int(a), int(b))]
-            if touched.intersection(owners):
-                continue
-            touched.update(owners)
-            mid = len(verts)
-            verts.append(tuple((xyz[a] + xyz[b]) / 2))
-            for index in owners:
-                tet = tets[index]
-                # Replacing one end by the midpoint keeps each half's orientation.
-                tets[index] = [mid if v == b else v for v in tet]
-                tets.append([mid if v == a else v for v in tet])
-    return np.asarray(verts), np.asarray(tets)
+        # Each edge leads to the highest-ranked longest edge among its elements: itself where it is the
+        # longest of them all (terminal). Following those links ends on terminal edges, no two of which
+        # share an element (an element has one longest edge), so one pass splits them all.
+        by_rank = np.argsort(rank)
+        lead = rank.copy()
+        np.maximum.at(lead, of_element.ravel(), np.repeat(rank[longest], 6))
+        lead = by_rank[lead]
+        split = np.unique(start)
+        while not np.array_equal(lead[split], split):
+            split = np.unique(lead[split])
+        mid = len(xyz) + np.arange(len(split))
+        xyz = np.vstack([xyz, xyz[edges[split]].mean(axis=1)])
+        midpoint_of = dict(zip(split.tolist(), mid.tolist(), strict=True))
+        cut = np.flatnonzero(np.isin(longest, split))
+        halves = []
+        for index in cut:
+            a, b = edges[longest[index]]
+            tet, m = elem[index], midpoint_of[int(longest[index])]
+            # Replacing one end by the midpoint keeps each half's orientation.
+            halves.append(np.where(tet == a, m, tet))
+            elem[index] = np.where(tet == b, m, tet)
+        elem = np.vstack([elem, np.asarray(halves, np.int64).reshape(-1, 4)])
+    return xyz, elem
 
 
 def refine_mouth(

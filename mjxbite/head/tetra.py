@@ -29,6 +29,7 @@ __all__ = [
     "TET_EDGES",
     "check_quality",
     "quality_problem",
+    "positively_oriented",
     "signed_volumes",
     "tet_quality",
     "tetrahedralize",
@@ -101,6 +102,14 @@ def signed_volumes(v: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Signed volume of each tetrahedron ``t`` (m, 4) over vertices ``v`` (n, 3); a TetMesh's are positive."""
     a, b, c, d = (v[t[:, i]] for i in range(4))
     return np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a) / 6.0
+
+
+def positively_oriented(v: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The tetrahedra ``t`` over vertices ``v`` with two corners swapped where their volume is negative."""
+    t = np.array(t, np.int64)
+    flip = signed_volumes(v, t) < 0
+    t[flip] = t[flip][:, [0, 2, 1, 3]]
+    return t
 
 
 def tet_quality(mesh: TetMesh) -> TetQuality:
@@ -202,10 +211,7 @@ def _tetwild(
     used, tt = np.unique(tt, return_inverse=True)
     tt = tt.reshape(-1, 4)
     tv = np.asarray(tv, np.float64)[used]
-    # fTetWild's tets come out negatively oriented for MuJoCo: swap two indices where needed.
-    flip = signed_volumes(tv, tt) < 0
-    tt[flip] = tt[flip][:, [0, 2, 1, 3]]
-    return TetMesh(tv, tt)
+    return TetMesh(tv, positively_oriented(tv, tt))  # fTetWild's come out negative
 
 
 def tetrahedralize(
