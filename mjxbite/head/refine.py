@@ -32,6 +32,9 @@ __all__ = ["MAX_REFINED_VERTICES", "bisect_near_mouth", "refine_mouth", "refined
 #: A refinement that would pass this many vertices stops with an error: a bound of a few mm over a wide
 #: region makes hundreds of thousands, more than any engine steps at a usable rate.
 MAX_REFINED_VERTICES = 50_000
+#: The bisection's version, part of a cached refinement's key: a head refined by an earlier one (whose
+#: elements were split across shorter edges, making slivers) is made again, not read back.
+BISECTION = 2
 
 
 def tet_mesh_of(spec: mujoco.MjSpec) -> TetMesh:
@@ -185,5 +188,5 @@ def refined_head(head: BuiltHead, *, max_edge_m: float) -> BuiltHead:
     """``refine_mouth(head, max_edge_m=...)`` at the lips (the default radius), made once per head and
     bound and kept in mjxbite's cache: a sweep's config (``head.lip_max_edge_mm``) names the refinement,
     and refining a 1,600-vertex head to 5 mm takes about a minute."""
-    key = hashlib.sha256(f"{__version__}|{max_edge_m!r}|{head.xml}".encode()).hexdigest()[:16]
+    key = hashlib.sha256(f"{__version__}|{BISECTION}|{max_edge_m!r}|{head.xml}".encode()).hexdigest()[:16]
     return cached_head(f"refined-{key}", lambda: refine_mouth(head, max_edge_m=max_edge_m))
