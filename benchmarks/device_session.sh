@@ -132,8 +132,8 @@ for step in "$@"; do
       python3 -m pytest -q -m gpu -p no:cacheprovider ${EQUIV_K:+-k "$EQUIV_K"} tests/ 2>&1 \
         | tee "$OUT/equiv_gpu${EQUIV_K:+_part}.log" | tail -15 ;;
     three)
-      # docs/convergence.md's three bites (quick timing, dt 1 ms, CG 200) on MuJoCo Warp for each head
-      # folder in THREE_HEADS, beside the C MuJoCo rows of benchmarks/results/lip_refinement_cpu_2core.csv;
+      # docs/convergence.md's three bites (sweeps/three_bites.toml) on MuJoCo Warp for each head folder in
+      # THREE_HEADS, beside the C MuJoCo rows of benchmarks/results/lip_refinement_cpu_2core.csv;
       # THREE_CPU=1 runs them on C MuJoCo too, at the same time on the machine's cores (a head built this
       # session has no rows there: fTetWild differs every build)
       for dir in ${THREE_HEADS:-}; do
@@ -141,10 +141,8 @@ for step in "$@"; do
         for engine in warp cpu; do
           [ "$engine" = cpu ] && [ -z "${THREE_CPU:-}" ] && continue
           tag=three_$name; [ "$engine" = cpu ] && tag=three_cpu_$name
-          timeout "${THREE_LIMIT_S:-240}" python3 -m mjxbite.sweep sweeps/quick.toml --set "head.source=\"$dir\"" \
-            --set scene.timestep_s=1e-3 --set scene.iterations=200 --set 'grid.entry_angle_deg=[90, 100, 80]' \
-            --set 'grid.insertion_depth_mm=[70, 80, 50]' --set 'grid.exit_angle_deg=[90, 80, 120]' \
-            --set 'grid.exit_depth_mm=[10, 40, 0]' --set run.workers=3 --engine "$engine" --strict-engine \
+          timeout "${THREE_LIMIT_S:-240}" python3 -m mjxbite.sweep sweeps/three_bites.toml \
+            --set "head.source=\"$dir\"" --set run.workers=3 --engine "$engine" --strict-engine \
             --out "/tmp/$tag.h5" --force --no-progress --no-report > "$OUT/$tag.log" 2>&1 &
         done
         wait

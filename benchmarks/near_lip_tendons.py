@@ -1,6 +1,6 @@
 """Do the skin tendons near the lips set a build's forces? Scale the stiffness and damping of every skin
 tendon within ``--radius-mm`` of the lip centre by ``--factor`` and run docs/convergence.md's three bites
-(quick timing, dt 1 ms, CG 200, C MuJoCo, one thread), one JSON line out:
+(``sweeps/three_bites.toml``: quick timing, dt 1 ms, CG 200; C MuJoCo, one thread), one JSON line out:
 
     python benchmarks/near_lip_tendons.py HEAD_DIR --radius-mm 40 --factor 0.54 >> near_lip.jsonl
 
@@ -23,8 +23,6 @@ from mjxbite.head.build import BuiltHead
 from mjxbite.scene import head_from_config, scene_from_config
 from mjxbite.sweep import simulate_points
 
-BITES = np.array([[90, 70, 90, 10], [100, 80, 80, 40], [80, 50, 120, 0]], dtype=np.float64)
-
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -32,11 +30,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--radius-mm", type=float, default=40.0)
     parser.add_argument("--factor", type=float, required=True)
     args = parser.parse_args(argv)
-    config = Path(__file__).resolve().parents[1] / "sweeps" / "quick.toml"
-    cfg = with_overrides(
-        load_config(config),
-        {"head.source": args.head, "scene.timestep_s": 1e-3, "scene.iterations": 200},
-    )
+    config = Path(__file__).resolve().parents[1] / "sweeps" / "three_bites.toml"
+    cfg = with_overrides(load_config(config), {"head.source": args.head})
     head = head_from_config(cfg)
     spec = head.spec()
     scaled = 0
@@ -51,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
             scaled += 1
     scene = scene_from_config(cfg, head=BuiltHead(spec.to_xml(), head.info, head.surface, head.tets))
     start = time.perf_counter()
-    batch = simulate_points(cfg, scene, CpuEngine(workers=1), BITES)
+    batch = simulate_points(cfg, scene, CpuEngine(workers=1), cfg.points())
     row = {
         "head": Path(args.head).name,
         "radius_mm": args.radius_mm,
