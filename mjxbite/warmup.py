@@ -141,15 +141,23 @@ def _parser() -> argparse.ArgumentParser:
         "--arch", type=parse_arch, help="compile ahead of time for this CUDA architecture (sm_90: H100/H200)"
     )
     p.add_argument("--workers", type=int, metavar="N", help="compile threads (default: cores, at most 16)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a config key as the sweep will (e.g. --set scene.iterations=200; repeatable)",
+    )
     return p
 
 
 @handle_errors
 def main(argv: list[str] | None = None) -> int:
-    from mjxbite.config import load_config
+    from mjxbite.config import load_config, parse_override, with_overrides
 
     args = _parser().parse_args(argv)
-    report = warmup(load_config(args.config), device=args.device, arch=args.arch, workers=args.workers)
+    cfg = with_overrides(load_config(args.config), dict(parse_override(text) for text in args.set))
+    report = warmup(cfg, device=args.device, arch=args.arch, workers=args.workers)
     print(report.summary())
     return 0
 

@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from mjxbite.warmup import WarmupError, parse_arch
+from mjxbite.warmup import main as warmup_main
 
 CONFIG = "sweeps/quick.toml"
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,6 +55,14 @@ def test_parse_arch():
     assert parse_arch("sm_90") == parse_arch("90") == parse_arch("SM90") == 90
     with pytest.raises(WarmupError, match="sm_90"):
         parse_arch("hopper")
+
+
+def test_set_overrides_reach_the_config_the_warmup_walks(capsys):
+    """``--set`` applies as the sweep's does (the kernels of the run the user will start), and a bad one
+    is a one-line error naming the key, before anything compiles."""
+    assert warmup_main([str(ROOT / CONFIG), "--set", 'scene.tier="rigd"', "--arch", "sm_90"]) == 2
+    err = capsys.readouterr().err
+    assert "'scene.tier' must be one of" in err and "did you mean 'rigid'" in err, err
 
 
 def test_after_warmup_a_run_compiles_nothing(tmp_path):
