@@ -86,8 +86,10 @@ def test_a_population_objective_is_its_heads_evaluations_combined(tmp_path):
     assert (evaluations["status"] == "ok").all(), evaluations["status"].tolist()
     per_head = _per_head(evaluations)
     assert np.isfinite(per_head).all() and (per_head > 0).all()
-    # The heads differ, so the worst and the mean differ and a wrong aggregate shows.
-    assert (np.abs(per_head[0] - per_head[1]) > 0.1 * per_head.max(axis=0)).any()
+    # The heads differ, so the worst and the mean differ and a wrong aggregate shows: by far more than the
+    # 1e-12 the objectives are checked to below. How much is fTetWild's build of the member (its material
+    # and mouth are drawn near the base's): 0.3-9% per bite in one CI run, which a 10% bound failed.
+    assert (np.abs(per_head[0] - per_head[1]) > 0.01 * per_head.max(axis=0)).any()
     feasible = candidates["violation"].to_numpy() == 0
     assert feasible.any()
     np.testing.assert_allclose(candidates["objective"].to_numpy(), per_head.max(axis=0), rtol=1e-12)
