@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # GPU runs on the lent device machine (see ../shared/docs/device.md and docs/performance.md).
-# The packages travel in two calls' carry (.wcall1/, .wcall2/, both git-ignored): warp-lang's warp.so in xz
+# The packages travel in two calls' carry (.wcall1/, .wcall2/, both git-ignored; benchmarks/device_carry.sh builds them): warp-lang's warp.so in xz
 # pieces (warpso.part*) and the rest of it (warprest.tar.xz), and mujoco, mujoco-mjx, mujoco-warp and trimesh
 # unpacked from their wheels into one site.tar.xz (12 MB against the wheels' 20); the machine's image already
 # has numpy, h5py, pandas, matplotlib, tqdm, JAX, absl and etils. Head folders for a call travel as
