@@ -415,7 +415,7 @@ def _report(head: BuiltHead, result: HeadCheck) -> int:
         ("lip gap rest (mm)", f"{1000 * result.lip_gap_rest_m:.1f}", ""),
         ("lip gap closed (mm)", f"{1000 * result.lip_gap_closed_m:.1f}", ""),
         ("lip gap open (mm)", f"{1000 * result.lip_gap_open_m:.1f}", ""),
-        ("lip opening (mm)", f"{1000 * opening:.1f}", f"> {1000 * MIN_LIP_OPENING_M:.1f}"),
+        ("lip opening (mm)", f"{1000 * opening:.2f}", f"> {1000 * MIN_LIP_OPENING_M:.1f}"),
         ("return after cycle (mm)", f"{1000 * result.returned_m:.2f}", ""),
         ("elements inverted by the cycle", f"{result.inverted_elements}", "0"),
         ("  largest of them (mm^3)", f"{1e9 * result.largest_inverted_m3:.0f}", ""),
