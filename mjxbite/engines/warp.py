@@ -74,6 +74,26 @@ def _buffer_overflows(kind):
     return mask
 
 
+def device_model(model: mujoco.MjModel, nconmax: int):
+    """``model`` on Warp's current device (``mujoco_warp.Model``) for worlds of ``nconmax`` contacts.
+
+    A contact sensor may match every contact of its world: MuJoCo Warp's default of 64 matches a sensor
+    is too few for the spoon's net-force sensor on a finer head (on an H200 a 3,950-vertex head overflowed
+    it on every step of three bites, each one then labelled OVERFLOW), and C MuJoCo sums all matches.
+    """
+    import mujoco_warp as mjw
+
+    try:
+        m = mjw.put_model(model)
+    except NotImplementedError as exc:
+        raise EngineError(f"MuJoCo Warp cannot run this scene: {exc}") from exc
+    # Hitting the solver's iteration cap is how CG runs at a fixed budget (C MuJoCo does it silently):
+    # only buffer overflows, which corrupt results, are reported and labelled.
+    m.opt.warn_overflow = int(_buffer_overflows(mjw.OverflowType))
+    m.opt.contact_sensor_maxmatch = int(nconmax)
+    return m
+
+
 def quiet_warp() -> None:
     """No Warp banner and no line per module load (mjxbite reports the modules itself)."""
     import warp as wp
@@ -248,14 +268,7 @@ class WarpEngine(Engine):
         nworld = self.world_count(ntraj)
         nconmax = int(self.contacts_per_world)
         njmax = int(4 * nconmax + model.ntendon + model.njnt + model.nv // 4)
-        try:
-            m = mjw.put_model(model)
-        except NotImplementedError as exc:
-            raise EngineError(f"MuJoCo Warp cannot run this scene: {exc}") from exc
-        # Hitting the solver's iteration cap is how CG runs at a fixed budget (C MuJoCo does it
-        # silently): only buffer overflows, which corrupt results, are reported and labelled.
-        buffers = int(_buffer_overflows(mjw.OverflowType))
-        m.opt.warn_overflow = buffers
+        m = device_model(model, nconmax)
         data0 = start.data(model)
         initial = mjw.put_data(model, data0, nworld=1, nconmax=nconmax, njmax=njmax)
         ctrl_all = wp.array(np.ascontiguousarray(controls.ctrl), dtype=float)
@@ -362,7 +375,7 @@ class WarpEngine(Engine):
                 wk.loop_advance,
                 dim=nworld,
                 inputs=[
-                    counter, 2 * chunk, params, state, sched, buffers, d.overflow, phase_all, ctrl_all,
+                    counter, 2 * chunk, params, state, sched, m.opt.warn_overflow, d.overflow, phase_all, ctrl_all,
                     ring, clock_ring, traj_ring, ran_ring,
                 ],
             )  # fmt: skip

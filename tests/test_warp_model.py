@@ -1,0 +1,55 @@
+"""The model MuJoCo Warp runs (``mjxbite.engines.warp.device_model``), on Warp's CPU device.
+
+A contact sensor of MuJoCo Warp matches at most ``Option.contact_sensor_maxmatch`` contacts (64 by
+default) and flags the rest as an overflow; C MuJoCo sums them all. The spoon's net-force sensor on a
+3,950-vertex head matched more than 64 on an H200, and every bite came out OVERFLOW.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+#: 100 spheres under one plate: 100 contacts for the plate's one net-force sensor.
+GRID = 10
+XML = f"""
+<mujoco>
+  <worldbody>
+    {
+    "".join(
+        f'<geom type="sphere" size="0.004" pos="{0.01 * i} {0.01 * j} 0"/>'
+        for i in range(GRID)
+        for j in range(GRID)
+    )
+}
+    <body name="plate" pos="0.045 0.045 0.0085">
+      <freejoint/>
+      <geom type="box" size="0.06 0.06 0.005" mass="0.1"/>
+    </body>
+  </worldbody>
+  <sensor><contact body1="plate" data="force" reduce="netforce" num="1"/></sensor>
+</mujoco>
+"""
+
+
+def test_net_force_sensor_sums_every_contact_as_c_mujoco():
+    pytest.importorskip("mujoco_warp")
+    import mujoco_warp as mjw
+    import warp as wp
+
+    from mjxbite.engines.warp import device_model, quiet_warp
+
+    model = mujoco.MjModel.from_xml_string(XML)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert data.ncon == GRID * GRID
+    quiet_warp()
+    with wp.ScopedDevice("cpu"):
+        m = device_model(model, nconmax=256)
+        d = mjw.put_data(model, data, nworld=1, nconmax=256, njmax=1024)
+        mjw.forward(m, d)
+        assert int(d.nacon.numpy()[0]) == GRID * GRID
+        assert int(d.overflow.numpy()[0]) == 0  # no buffer, the sensor's matches included, overflowed
+        # float32 on the device against float64 here; the normal force (~1.1 N) to 1e-4
+        np.testing.assert_allclose(d.sensordata.numpy()[0], data.sensordata, rtol=1e-4, atol=2e-5)
