@@ -93,15 +93,20 @@ MJX_FT_PEAK_RTOL = 0.40
 
 
 @pytest.fixture(scope="module")
-def mjx_runs(head):
+def rigid_bites(head):
+    """The rigid tier's scene, two whole FAST bites and C MuJoCo's run of them."""
+    scene = build_scene(head, SceneOptions(tier="rigid", timestep_s=DT, integrator="implicitfast"))
+    plan = plan_batch([STRAIGHT, TILTED], FAST, DT, max_insertion_depth_mm=head.max_insertion_depth_mm)
+    return scene, plan, CpuEngine(workers=2).run(scene, plan)
+
+
+@pytest.fixture(scope="module")
+def mjx_runs(rigid_bites):
     pytest.importorskip("mujoco.mjx")
     from mjxbite.engines.mjx import MjxEngine
 
-    scene = build_scene(head, SceneOptions(tier="rigid", timestep_s=DT, integrator="implicitfast"))
-    plan = plan_batch([STRAIGHT, TILTED], FAST, DT, max_insertion_depth_mm=head.max_insertion_depth_mm)
-    ref = CpuEngine(workers=2).run(scene, plan)
-    other = MjxEngine().run(scene, plan)
-    return scene, plan, ref, other
+    scene, plan, ref = rigid_bites
+    return scene, plan, ref, MjxEngine().run(scene, plan)
 
 
 def test_mjx_matches_cpu_on_rigid_bites(mjx_runs):
@@ -114,6 +119,36 @@ def test_mjx_matches_cpu_on_rigid_bites(mjx_runs):
         assert errors["impulse"] < MJX_FT_TOTAL_RTOL
         assert errors["cumulative"] < MJX_FT_CUMULATIVE_TOL
         assert errors["peak"] < MJX_FT_PEAK_RTOL
+
+
+# --- MuJoCo Warp (float32) vs C MuJoCo: rigid tier (auto's engine for it on a GPU) ----------------------
+
+#: MuJoCo Warp vs C MuJoCo on the same whole rigid bites, Warp's CPU device (~70 s for the two bites on a
+#: 2-core CPU): measured f_t peak 0.8% / 0.01%, total 2.1% / 0.2%, cumulative 2.3% / 0.2%, summed total
+#: 0.4% / 0.1% (straight / tilted). MuJoCo Warp's capsule-box gives C MuJoCo's contact points, unlike
+#: MJX-JAX, so the per-contact f_t agrees as well as the summed force.
+WARP_RIGID_SUMMED_TOTAL_RTOL = 0.02
+WARP_RIGID_FT_RTOL = 0.05
+
+
+def check_warp_rigid(ref: Batch, other: Batch, scene, plan) -> None:
+    assert ref.status.tolist() == other.status.tolist() == [Status.OK, Status.OK], other.messages
+    for errors in compare(ref, other, scene, plan):
+        assert errors["onset_steps"] <= ONSET_TOL_STEPS
+        assert errors["summed_total"] < WARP_RIGID_SUMMED_TOTAL_RTOL
+        assert errors["summed_cumulative"] < WARP_RIGID_FT_RTOL
+        for name in ("peak", "total", "impulse", "cumulative"):
+            assert errors[name] < WARP_RIGID_FT_RTOL, name
+
+
+def test_warp_cpu_matches_cpu_on_rigid_bites(rigid_bites):
+    # Also the first test with spoon contacts on a model without a flex: MuJoCo Warp leaves the contacts'
+    # flex ids empty there, and the readout kernel that read them crashed Warp's CPU device.
+    pytest.importorskip("mujoco_warp")
+    from mjxbite.engines.warp import WarpEngine
+
+    scene, plan, ref = rigid_bites
+    check_warp_rigid(ref, WarpEngine(device="cpu").run(scene, plan), scene, plan)
 
 
 # --- MuJoCo Warp (float32) vs C MuJoCo: soft (mocap) tier ---------------------------------------------
@@ -221,6 +256,14 @@ def test_warp_cuda_matches_cpu_on_whole_soft_bites(head):
         assert errors["onset_steps"] <= ONSET_TOL_STEPS
         assert errors["summed_total"] < WARP_GPU_SUMMED_TOTAL_RTOL
         assert errors["summed_cumulative"] < WARP_GPU_SUMMED_CUMULATIVE_TOL
+
+
+@pytest.mark.gpu
+def test_warp_cuda_matches_cpu_on_rigid_bites(rigid_bites):
+    from mjxbite.engines.warp import WarpEngine
+
+    scene, plan, ref = rigid_bites
+    check_warp_rigid(ref, WarpEngine(device="cuda").run(scene, plan), scene, plan)
 
 
 @pytest.mark.gpu

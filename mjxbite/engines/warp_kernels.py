@@ -620,7 +620,11 @@ def accumulate_contacts(
     other = int(0)
     if spoon0 == 1:
         other = 1
-    on_flex = contact_flex[i][other] >= 0
+    # MuJoCo Warp allocates the contacts' flex, element and vertex ids only for a model with a flex: on
+    # the rigid tier they are empty, and reading them crashed Warp's CPU device at the first contact.
+    on_flex = False
+    if contact_flex.shape[0] > 0:
+        on_flex = contact_flex[i][other] >= 0
     tissue = _SOFT
     if not on_flex:
         tissue = tables.geom_tissue[geom[other]]
