@@ -38,18 +38,19 @@ def test_auto_without_cuda_is_cpu_with_reason(flex_scene, rigid_scene):
         assert why == "engine cpu (auto: no CUDA device)"
 
 
-def test_auto_with_cuda_is_warp_for_flex_and_mjx_for_rigid(flex_scene, rigid_scene):
+def test_auto_with_cuda_is_warp_for_flex_and_rigid(flex_scene, rigid_scene):
     engine, why = select_engine("auto", flex_scene, has_cuda=cuda)
     assert engine.name == "warp" and "flex" in why and "CUDA" in why
     engine, why = select_engine("auto", rigid_scene, has_cuda=cuda)
-    assert engine.name == "mjx" and "rigid" in why
+    assert engine.name == "warp" and "rigid" in why
 
 
 def test_auto_with_cuda_falls_back_when_the_gpu_engine_cannot(head):
-    # MJX-JAX needs Euler or implicitfast: a rigid scene on 'discrete' goes to cpu, saying why.
-    scene = build_scene(head, SceneOptions(tier="rigid", integrator="discrete"))
-    engine, why = select_engine("auto", scene, has_cuda=cuda)
-    assert engine.name == "cpu" and "mjx cannot run" in why and "DISCRETE" in why
+    # MuJoCo Warp 4.0.0 gives NaN with Newton on an elastic flex: a soft scene on Newton goes to cpu.
+    scene = build_scene(head, SceneOptions(tier="mocap", solver="Newton"))
+    engine, why = select_engine("auto", scene, workers=2, has_cuda=cuda)
+    assert isinstance(engine, CpuEngine) and engine.workers == 2
+    assert "warp cannot run" in why and "Newton" in why
 
 
 def test_requested_mjx_on_flex_falls_back_naming_flex(flex_scene):

@@ -52,9 +52,10 @@ def select_engine(
 ) -> tuple[Engine, str]:
     """Pick the engine for ``scene``; returns it and a one-line reason to print.
 
-    ``auto``: MuJoCo Warp for a soft (flex) scene on a CUDA device, MJX-JAX for a rigid scene on a GPU,
-    C MuJoCo otherwise. An explicitly requested engine that cannot run the scene falls back to cpu with
-    the reason, or raises EngineError when ``strict`` (the user insisted).
+    ``auto``: MuJoCo Warp on a CUDA device, soft or rigid scene (on the rigid tier it measured 6.8x
+    MJX-JAX at 4096 worlds, docs/performance.md), C MuJoCo otherwise. An explicitly requested engine
+    that cannot run the scene falls back to cpu with the reason, or raises EngineError when ``strict``
+    (the user insisted).
     """
     if requested != "auto":
         cls = _engine_class(requested)
@@ -71,18 +72,13 @@ def select_engine(
             reason = "engine warp (requested; no CUDA device: Warp's CPU device, much slower than cpu)"
         return cls(**kwargs), reason
     if has_cuda():
-        choice = "warp" if scene.has_flex else "mjx"
         try:
-            cls = _engine_class(choice)
+            cls = _engine_class("warp")
         except ImportError as exc:
-            return make_engine("cpu", workers=workers), f"engine cpu (auto: {choice} not installed: {exc})"
+            return make_engine("cpu", workers=workers), f"engine cpu (auto: warp not installed: {exc})"
         why = cls.unsupported(scene)
         if why is None:
-            return (
-                cls(),
-                f"engine {choice} (auto: CUDA device found, {'flex' if scene.has_flex else 'rigid'} scene)",
-            )
-        return make_engine(
-            "cpu", workers=workers
-        ), f"engine cpu (auto: {choice} cannot run this scene: {why})"
+            kind = "flex" if scene.has_flex else "rigid"
+            return cls(), f"engine warp (auto: CUDA device found, {kind} scene)"
+        return make_engine("cpu", workers=workers), f"engine cpu (auto: warp cannot run this scene: {why})"
     return make_engine("cpu", workers=workers), "engine cpu (auto: no CUDA device)"
