@@ -128,8 +128,9 @@ for step in "$@"; do
       tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
       cat "$OUT/${tag}"_*.txt ;;
     equiv)
-      # EQUIV_K: a pytest -k filter (e.g. "not mjx" before MJX-JAX is installed)
-      python3 -m pytest -q -m gpu -p no:cacheprovider ${EQUIV_K:+-k "$EQUIV_K"} tests/ 2>&1 \
+      # EQUIV_K: a pytest -k filter (e.g. "not mjx" before MJX-JAX is installed); no addopts: the
+      # machine has no pytest-xdist, and the GPU tests share one card
+      python3 -m pytest -q -m gpu -o addopts="" -p no:cacheprovider ${EQUIV_K:+-k "$EQUIV_K"} tests/ 2>&1 \
         | tee "$OUT/equiv_gpu${EQUIV_K:+_part}.log" | tail -15 ;;
     three)
       # docs/convergence.md's three bites (sweeps/three_bites.toml) on MuJoCo Warp for each head folder in
