@@ -8,7 +8,8 @@ Scale the stiffness and damping of every skin tendon within 40 mm of the lip cen
 
 Remove the mandible's tendons within 30 mm (its grip on the tissue at the lips), or 48 of those beyond
 40 mm (as many fewer tendons, the grip at the lips kept); the bone's total stiffness and damping are
-shared again among its remaining tendons, as the build's ``per_bone_total`` rule would have shared them:
+shared again among its remaining tendons (the head's tendon material set again, ``per_bone_total`` as
+built):
 
     python benchmarks/near_lip_tendons.py HEAD_DIR --bone mandible --radius-mm 30 --remove all
     python benchmarks/near_lip_tendons.py HEAD_DIR --bone mandible --radius-mm 40 --beyond --remove 48
@@ -22,38 +23,17 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from collections import Counter
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
 from mjxbite.config import load_config, with_overrides
 from mjxbite.engines.cpu import CpuEngine
 from mjxbite.head.build import BuiltHead
+from mjxbite.head.skinning import TendonMaterial, set_tendon_material, tendon_bones
 from mjxbite.scene import head_from_config, scene_from_config
 from mjxbite.sweep import simulate_points
-
-
-def _skin_tendons(spec: mujoco.MjSpec) -> dict[str, list]:
-    """The skin tendons of each bone body's anchors, by the anchor's body name."""
-    by_bone: dict[str, list] = {}
-    anchors = {site.name: body.name for body in spec.bodies for site in body.sites}
-    for tendon in spec.tendons:
-        if tendon.name.startswith("skin_"):
-            by_bone.setdefault(anchors[tendon.name.replace("skin_", "anchor_", 1)], []).append(tendon)
-    return by_bone
-
-
-def _remove(spec: mujoco.MjSpec, bone: list, chosen: list) -> None:
-    """Delete ``chosen`` of ``bone``'s tendons; the rest share the bone's total stiffness and damping."""
-    stiffness = sum(t.stiffness[0] for t in bone)
-    damping = sum(t.damping[0] for t in bone)
-    kept = [t for t in bone if all(t is not c for c in chosen)]
-    for tendon in chosen:
-        spec.delete(tendon)
-    for tendon in kept:
-        tendon.stiffness = [stiffness / len(kept), 0.0, 0.0]
-        tendon.damping = [damping / len(kept), 0.0, 0.0]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -71,24 +51,32 @@ def main(argv: list[str] | None = None) -> int:
     cfg = with_overrides(load_config(config), {"head.source": args.head})
     head = head_from_config(cfg)
     spec = head.spec()
-    bones = _skin_tendons(spec)
+    bone_of = tendon_bones(spec)
     changed = 0
-    for bone, tendons in bones.items():
+    for bone in sorted(set(bone_of.values())):
         if args.bone not in ("any", bone):
             continue
         # a skin tendon's site sits on its vertex body, whose position is in the mouth frame
-        near = [np.linalg.norm(spec.site(t.name).parent.pos) < args.radius_mm / 1e3 for t in tendons]
-        chosen = [t for t, is_near in zip(tendons, near, strict=True) if is_near != args.beyond]
+        chosen = [
+            spec.tendon(name)
+            for name, of in bone_of.items()
+            if of == bone
+            and (np.linalg.norm(spec.site(name).parent.pos) < args.radius_mm / 1e3) != args.beyond
+        ]
         if args.factor is not None:
             for tendon in chosen:
                 tendon.stiffness = [tendon.stiffness[0] * args.factor, 0.0, 0.0]
                 tendon.damping = [tendon.damping[0] * args.factor, 0.0, 0.0]
-        else:
-            if args.remove != "all":
-                pick = np.random.default_rng(args.seed).permutation(len(chosen))[: int(args.remove)]
-                chosen = [chosen[k] for k in sorted(pick)]
-            _remove(spec, tendons, chosen)
+            changed += len(chosen)
+            continue
+        if args.remove != "all":
+            pick = np.random.default_rng(args.seed).permutation(len(chosen))[: int(args.remove)]
+            chosen = [chosen[k] for k in sorted(pick)]
+        for tendon in chosen:
+            spec.delete(tendon)
         changed += len(chosen)
+    if args.remove is not None:
+        set_tendon_material(spec, TendonMaterial(**head.info["tendon"]))
     scene = scene_from_config(cfg, head=BuiltHead(spec.to_xml(), head.info, head.surface, head.tets))
     start = time.perf_counter()
     batch = simulate_points(cfg, scene, CpuEngine(workers=1), cfg.points())
@@ -101,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
         "remove": args.remove,
         "seed": args.seed,
         "changed_tendons": changed,
-        "tendons": {bone: len(tendons) for bone, tendons in _skin_tendons(spec).items()},
+        "tendons": dict(sorted(Counter(tendon_bones(spec).values()).items())),
         "soft_impulse_n_s": [round(float(x), 2) for x in batch.metrics["soft_impulse_n_s"]],
         "status": [int(s) for s in batch.status],
         "wall_s": round(time.perf_counter() - start),

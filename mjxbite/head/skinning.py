@@ -32,6 +32,8 @@ __all__ = [
     "injective_nearest",
     "proximity_order",
     "release_crushing_ties",
+    "set_tendon_material",
+    "tendon_bones",
 ]
 
 
@@ -71,11 +73,20 @@ TENDON_NORMALISATIONS = ("per_bone_total", "per_tendon")
 REFERENCE_TENDONS = {"skull": 136, "mandible": 43}
 
 
+def tendon_bones(spec: mujoco.MjSpec) -> dict[str, str]:
+    """Each skin tendon of ``spec`` (``skin_<k>``, anchored at ``anchor_<k>``) by name: its bone's body."""
+    return {
+        t.name: spec.site("anchor_" + t.name.removeprefix("skin_")).parent.name
+        for t in spec.tendons
+        if t.name.startswith("skin_")
+    }
+
+
 def set_tendon_material(spec: mujoco.MjSpec, material: TendonMaterial) -> dict[str, float]:
     """Set every skin tendon of ``spec`` (``skin_<k>``, anchored at ``anchor_<k>``); returns the factor
     each bone's tendons got (1 for ``per_tendon``, and for a bone the reference does not know)."""
-    tendons = [t for t in spec.tendons if t.name.startswith("skin_")]
-    bone_of = {t.name: spec.site("anchor_" + t.name.removeprefix("skin_")).parent.name for t in tendons}
+    bone_of = tendon_bones(spec)
+    tendons = [spec.tendon(name) for name in bone_of]
     counts: dict[str, int] = {}
     for bone in bone_of.values():
         counts[bone] = counts.get(bone, 0) + 1
