@@ -332,11 +332,11 @@ def test_myosim_head_is_skinned_to_both_bones(myosim_build):
 
 @needs_shared
 def test_myosim_head_is_stable_and_the_lips_part(myosim_build):
-    # Read off the build's own check of the head it wrote, not checked a second time. Its verdict OK: finite,
-    # no MuJoCo warning, no element left inside out by the jaw cycle, rest sag under MAX_REST_SAG_M (measured
-    # 1.7-2.9 mm at 329-355 vertices) and the lips parting more than MIN_LIP_OPENING_M. The bounds are
-    # checked on the exact values; the table prints them rounded (a CI build parted the lips 5.0x mm, which
-    # a second check of the printed "5.0" failed). At ~150 vertices the mouth is a handful of vertices inside
+    # Read off the build's own check of the head it wrote. Its verdict OK: finite, no MuJoCo warning, no
+    # element left inside out by the jaw cycle, rest sag under MAX_REST_SAG_M (measured 1.7-2.9 mm at 329-355
+    # vertices) and the lips parting more than MIN_LIP_OPENING_M, on the exact values. The table's rows are
+    # rounded, so they are only held to agree with it (a CI build parted the lips 5.0x mm: a strict check
+    # of the printed "5.0" failed). At ~150 vertices the mouth is a handful of vertices inside
     # the cavity and the MyoSim teeth sit right at it: the lips parted only 2.7-5.5 mm in seven builds; at
     # 329-355 vertices 5.0-16.9 mm in four (10-13 s to build, as at 150).
     _, report = myosim_build

@@ -13,16 +13,15 @@ import pytest
 
 #: 100 spheres under one plate: 100 contacts for the plate's one net-force sensor.
 GRID = 10
+SPHERES = "".join(
+    f'<geom type="sphere" size="0.004" pos="{0.01 * i} {0.01 * j} 0"/>'
+    for i in range(GRID)
+    for j in range(GRID)
+)
 XML = f"""
 <mujoco>
   <worldbody>
-    {
-    "".join(
-        f'<geom type="sphere" size="0.004" pos="{0.01 * i} {0.01 * j} 0"/>'
-        for i in range(GRID)
-        for j in range(GRID)
-    )
-}
+    {SPHERES}
     <body name="plate" pos="0.045 0.045 0.0085">
       <freejoint/>
       <geom type="box" size="0.06 0.06 0.005" mass="0.1"/>
