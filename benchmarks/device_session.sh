@@ -12,6 +12,7 @@
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
 #   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
 #   bash benchmarks/device_session.sh panel            # the 12-bite panel on MuJoCo Warp and C MuJoCo
+#   PANEL_VARS="cg10:scene.iterations=10 ..." bash benchmarks/device_session.sh panel-var   # after panel
 #   bash benchmarks/device_session.sh studies          # sweeps/options_*.toml: each bite option's studies
 #   CONV_GPU="HEAD ..." CONV_CPU="HEAD ..." bash benchmarks/device_session.sh conv
 #                     # docs/convergence.md: sweeps/convergence.toml per head on MuJoCo Warp (one head after
@@ -100,6 +101,25 @@ for step in "$@"; do
       python3 -m mjxbite.sweep sweeps/panel.toml --engine cpu --set run.workers=12 --out /tmp/panel_cpu.h5 \
         --force --no-progress --no-report 2>&1 | tee "$OUT/panel_cpu.log" | tail -8
       python3 benchmarks/compare_results.py /tmp/panel_cpu.h5 /tmp/panel_warp.h5 | tee "$OUT/panel_compare.txt" ;;
+    panel-var)
+      # The panel on MuJoCo Warp once per setting of PANEL_VARS ("TAG:KEY=VALUE ...", e.g.
+      # "cg10:scene.iterations=10 dt05:scene.timestep_s=5e-4"), all at once on the one GPU (twelve worlds
+      # leave it mostly idle), each compared with the panel step's MuJoCo Warp and C MuJoCo runs
+      for var in ${PANEL_VARS:-}; do
+        tag=${var%%:*}
+        /usr/bin/time -f "$tag wall %e s" python3 -m mjxbite.sweep sweeps/panel.toml --engine warp --strict-engine \
+          --set "${var#*:}" --out "/tmp/panel_$tag.h5" --force --no-progress --no-report > "$OUT/panel_$tag.log" 2>&1 &
+      done
+      wait
+      for var in ${PANEL_VARS:-}; do
+        tag=${var%%:*}
+        tail -1 "$OUT/panel_$tag.log"
+        python3 benchmarks/store_layout.py "/tmp/panel_$tag.h5" --csv "$OUT/panel_$tag.csv" | tail -1
+        for ref in warp cpu; do
+          python3 benchmarks/compare_results.py "/tmp/panel_$ref.h5" "/tmp/panel_$tag.h5" > "$OUT/panel_${tag}_vs_$ref.txt"
+          tail -2 "$OUT/panel_${tag}_vs_$ref.txt" | head -1 | cut -c1-200
+        done
+      done ;;
     studies)
       # The bite-semantics issue's item 8: the entry and exit studies for the default bite and each
       # option varied from it (sweeps/options_*.toml, one file per variant), the exit also at 90/50.
