@@ -396,9 +396,26 @@ class SceneConfig:
     gravity: bool = _f(True)
     #: Which spoon (mjxbite.spoon, docs/spoon.md): "box" (default, the original box bowl) or "soup".
     spoon: str = _f("box", choices=values(SpoonKind))
+    #: The spoon-tissue contact's time constant (solref[0], damping ratio 1; soft tiers): MuJoCo's default
+    #: 0.02 s. Stiffer contacts leave less of the force to the contact's own softness, which MuJoCo Warp
+    #: and C MuJoCo treat differently (docs/equivalence.md).
+    tissue_contact_timeconst_s: float = _f(0.02, lo=0.0, hi=1.0, lo_open=True)
 
     def __post_init__(self) -> None:
         _validate_fields(self, "scene")
+        if self.tissue_contact_timeconst_s < 2 * self.timestep_s:
+            raise ConfigError(
+                f"'scene.tissue_contact_timeconst_s' {self.tissue_contact_timeconst_s:g} s is under twice "
+                f"the timestep ({2 * self.timestep_s:g} s), where MuJoCo would silently use 2 x timestep: "
+                "raise it or lower scene.timestep_s",
+                key="scene.tissue_contact_timeconst_s",
+            )
+        if self.tier == Tier.RIGID and self.tissue_contact_timeconst_s != 0.02:
+            raise ConfigError(
+                "'scene.tissue_contact_timeconst_s' applies to the soft head (tiers mocap and arm); the rigid "
+                "tier's tissue geoms have their own contact softness standing in for the tissue: remove the key",
+                key="scene.tissue_contact_timeconst_s",
+            )
         try:
             resolve_integrator(self.integrator, soft_head=self.tier != Tier.RIGID)
         except ValueError as exc:

@@ -72,6 +72,9 @@ TIP_POS_SENSOR = "spoon_tip_pos"
 KINETIC_SENSOR = "kinetic_energy"
 #: Contacts this far behind the mouth frame's origin or less are lip contacts (heads may set their own).
 LIP_ZONE_DEPTH_M = 0.012
+#: The spoon-tissue contact's time constant (s): MuJoCo's default solref, which the scenes used before it
+#: was an option (SceneOptions.tissue_contact_timeconst_s, :func:`_tissue_contact`).
+TISSUE_CONTACT_TIMECONST_S = 0.02
 #: Arm base in the mouth/world frame: in front of and below the mouth, facing it, within easy reach.
 ARM_BASE_POS = (0.42, 0.0, -0.30)
 
@@ -106,6 +109,7 @@ class SceneOptions:
     gravity: bool = True
     robot: str = "xarm6"
     spoon: str = "box"  # a SpoonKind: which registered spoon (mjxbite.spoon.SPOONS) the scene holds
+    tissue_contact_timeconst_s: float = TISSUE_CONTACT_TIMECONST_S
 
 
 @dataclass(frozen=True)
@@ -438,9 +442,24 @@ def _finish(
     )
 
 
+def _tissue_contact(spec: mujoco.MjSpec, options: SceneOptions) -> None:
+    """The spoon-tissue contact's own softness: the flex's solref, made the contact's by priority.
+
+    MuJoCo's contact is a spring-damper of time constant ``solref[0]``; MuJoCo Warp merges flex contacts
+    within 1 mm of each other, where C MuJoCo keeps each (geom, element) pair's, so the same touch is
+    about half as stiff on MuJoCo Warp and the softer the contact the more the engines differ
+    (docs/equivalence.md). Priority hands the flex's solref and solimp to its contacts unmixed; its
+    friction, 0.5, is what the larger of the two frictions gave before.
+    """
+    for flex in spec.flexes:
+        flex.priority = 1
+        flex.solref = [options.tissue_contact_timeconst_s, 1.0]
+
+
 def _build_mocap(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -> Scene:
     spec = head.spec()
     _set_options(spec, options, has_flex=True)
+    _tissue_contact(spec, options)
     _mocap_spoon(spec, options)
     return _finish("mocap", spec, head.info, options, cap_nm, head_xml=head.xml)
 
@@ -453,6 +472,7 @@ def _build_arm(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -> 
     desc = get_robot(options.robot)
     spec = head.spec()
     _set_options(spec, options, has_flex=True)
+    _tissue_contact(spec, options)
     arm = build_arm_spec(desc)
     frame = spec.worldbody.add_frame(pos=list(ARM_BASE_POS), quat=[0, 0, 0, 1])  # base faces -x
     spec.attach(arm, frame=frame, prefix="arm_")
