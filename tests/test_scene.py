@@ -235,3 +235,34 @@ def test_scene_options_and_the_scene_config_section_agree():
     config_fields = {f.name: f.default for f in dataclasses.fields(SceneConfig)}
     option_fields = {f.name: f.default for f in dataclasses.fields(SceneOptions)}
     assert config_fields == option_fields
+
+
+def test_the_tissue_contact_time_constant_reaches_the_spoons_contacts(head):
+    # The spoon pushed 15 mm into the closed lips: every spoon-flex contact carries the configured
+    # solref, not an average with the spoon geom's own (MuJoCo's default), and the friction that the
+    # larger of the two gave before (the tissue's).
+    scene = _build(head, "mocap", tissue_contact_timeconst_s=0.01)
+    model = scene.model
+    data = mujoco.MjData(model)
+    adr = model.jnt_qposadr[model.body("spoon").jntadr[0]]
+    data.qpos[adr : adr + 7] = [-0.015, 0.0, 0.0, 0, 0, 0, 1]
+    mujoco.mj_forward(model, data)
+    flex_contacts = [c for c in data.contact[: data.ncon] if max(c.flex) >= 0]
+    assert flex_contacts, "the spoon pushed into the lips touches no flex"
+    for con in flex_contacts:
+        np.testing.assert_allclose(con.solref, [0.01, 1.0])
+        assert con.friction[0] == pytest.approx(0.5)
+    np.testing.assert_allclose(
+        _build(head, "arm", tissue_contact_timeconst_s=0.01).model.flex_solref[0], [0.01, 1]
+    )
+    np.testing.assert_allclose(_build(head, "mocap").model.flex_solref[0], [0.02, 1.0])
+
+
+def test_a_tissue_contact_faster_than_two_steps_or_on_the_rigid_tier_is_refused():
+    from mjxbite.config import ConfigError, default_config, with_overrides
+
+    cfg = default_config()
+    with pytest.raises(ConfigError, match=r"scene\.tissue_contact_timeconst_s.*under twice the timestep"):
+        with_overrides(cfg, {"scene.tissue_contact_timeconst_s": 0.0015})
+    with pytest.raises(ConfigError, match=r"scene\.tissue_contact_timeconst_s.*rigid.*remove the key"):
+        with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_timeconst_s": 0.01})
