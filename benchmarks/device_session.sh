@@ -104,20 +104,30 @@ for step in "$@"; do
     panel-var)
       # The panel on MuJoCo Warp once per setting of PANEL_VARS ("TAG:KEY=VALUE ...", e.g.
       # "cg10:scene.iterations=10 dt05:scene.timestep_s=5e-4"), all at once on the one GPU (twelve worlds
-      # leave it mostly idle), each compared with the panel step's MuJoCo Warp and C MuJoCo runs
+      # leave it mostly idle), each compared with the panel step's MuJoCo Warp and C MuJoCo runs; the tags
+      # in PANEL_CPU_TAGS also run on C MuJoCo (PANEL_CPU_WORKERS threads each), compared with their Warp run
       for var in ${PANEL_VARS:-}; do
         tag=${var%%:*}
-        /usr/bin/time -f "$tag wall %e s" python3 -m mjxbite.sweep sweeps/panel.toml --engine warp --strict-engine \
-          --set "${var#*:}" --out "/tmp/panel_$tag.h5" --force --no-progress --no-report > "$OUT/panel_$tag.log" 2>&1 &
+        engines=warp; [[ " ${PANEL_CPU_TAGS:-} " == *" $tag "* ]] && engines="warp cpu"
+        for engine in $engines; do
+          name=$tag; [ "$engine" = cpu ] && name=cpu_$tag
+          /usr/bin/time -f "$name wall %e s" python3 -m mjxbite.sweep sweeps/panel.toml --engine $engine --strict-engine \
+            --set "${var#*:}" --set run.workers="${PANEL_CPU_WORKERS:-8}" --out "/tmp/panel_$name.h5" --force \
+            --no-progress --no-report > "$OUT/panel_$name.log" 2>&1 &
+        done
       done
       wait
       for var in ${PANEL_VARS:-}; do
         tag=${var%%:*}
-        tail -1 "$OUT/panel_$tag.log"
-        python3 benchmarks/store_layout.py "/tmp/panel_$tag.h5" --csv "$OUT/panel_$tag.csv" | tail -1
-        for ref in warp cpu; do
+        for name in $tag cpu_$tag; do
+          [ -f "/tmp/panel_$name.h5" ] || continue
+          tail -1 "$OUT/panel_$name.log"
+          python3 benchmarks/store_layout.py "/tmp/panel_$name.h5" --csv "$OUT/panel_$name.csv" | tail -1
+        done
+        refs="warp cpu"; [ -f "/tmp/panel_cpu_$tag.h5" ] && refs="warp cpu cpu_$tag"
+        for ref in $refs; do
           python3 benchmarks/compare_results.py "/tmp/panel_$ref.h5" "/tmp/panel_$tag.h5" > "$OUT/panel_${tag}_vs_$ref.txt"
-          tail -2 "$OUT/panel_${tag}_vs_$ref.txt" | head -1 | cut -c1-200
+          echo "$tag vs $ref: $(tail -2 "$OUT/panel_${tag}_vs_$ref.txt" | head -1 | cut -c1-160)"
         done
       done ;;
     studies)
