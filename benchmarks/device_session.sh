@@ -19,6 +19,7 @@
 #                     # another) and, side by side, on C MuJoCo over the machine's cores; timesteps in
 #                     # CONV_GPU_DT / CONV_CPU_DT (default 5e-4), one override for both in CONV_SET;
 #                     # CSVs and a log tarball come back
+#   CONV_GPU="HEAD ..." CONV_PAR=4 bash benchmarks/device_session.sh conv-par   # the heads in 4 processes at once
 #
 # cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
 # on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
@@ -157,6 +158,20 @@ for step in "$@"; do
       wait
       tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
       cat "$OUT/${tag}"_*.txt ;;
+    conv-par)
+      # conv's MuJoCo Warp half with the heads of CONV_GPU dealt round-robin to CONV_PAR processes (default
+      # 4) at once on the one GPU: a twelve-world panel leaves it mostly idle; one CSV per process
+      tag=${CONV_TAG:-conv}; sets=(); [ -n "${CONV_SET:-}" ] && sets=(--set "$CONV_SET")
+      heads=(${CONV_GPU:-}); par=${CONV_PAR:-4}
+      for ((k = 0; k < par; k++)); do
+        share=(); for ((i = k; i < ${#heads[@]}; i += par)); do share+=("${heads[i]}"); done
+        [ ${#share[@]} -gt 0 ] || continue
+        timeout "${CONV_LIMIT_S:-540}" python3 benchmarks/convergence.py run --engine warp --timesteps "${CONV_GPU_DT:-5e-4}" \
+          "${sets[@]}" --out "$OUT/${tag}_warp_p$k.csv" --log-dir /tmp/conv_logs "${share[@]}" > "$OUT/${tag}_warp_p$k.txt" 2>&1 &
+      done
+      wait
+      tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
+      tail -n 3 "$OUT/${tag}"_warp_p*.txt ;;
     equiv)
       # EQUIV_K: a pytest -k filter (e.g. "not mjx" before MJX-JAX is installed); no addopts: the
       # machine has no pytest-xdist, and the GPU tests share one card
