@@ -400,6 +400,11 @@ class SceneConfig:
     #: 0.02 s. Stiffer contacts leave less of the force to the contact's own softness, which MuJoCo Warp
     #: and C MuJoCo treat differently (docs/equivalence.md).
     tissue_contact_timeconst_s: float = _f(0.02, lo=0.0, hi=1.0, lo_open=True)
+    #: Its impedance over 1 mm of penetration (MuJoCo's solimp dmin, dmax; default MuJoCo's 0.9, 0.95): a
+    #: contact row leaves (1 - d) / d of its force to regularisation, which makes the force depend on how
+    #: many rows a collider makes for one touch; nearer 1, the engines agree (docs/equivalence.md).
+    tissue_contact_dmin: float = _f(0.9, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    tissue_contact_dmax: float = _f(0.95, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
 
     def __post_init__(self) -> None:
         _validate_fields(self, "scene")
@@ -410,11 +415,19 @@ class SceneConfig:
                 "raise it or lower scene.timestep_s",
                 key="scene.tissue_contact_timeconst_s",
             )
-        if self.tier == Tier.RIGID and self.tissue_contact_timeconst_s != 0.02:
+        if self.tissue_contact_dmin > self.tissue_contact_dmax:
             raise ConfigError(
-                "'scene.tissue_contact_timeconst_s' applies to the soft head (tiers mocap and arm); the rigid "
-                "tier's tissue geoms have their own contact softness standing in for the tissue: remove the key",
-                key="scene.tissue_contact_timeconst_s",
+                f"'scene.tissue_contact_dmin' {self.tissue_contact_dmin:g} exceeds 'scene.tissue_contact_dmax' "
+                f"{self.tissue_contact_dmax:g}: the impedance rises with penetration, from dmin to dmax",
+                key="scene.tissue_contact_dmin",
+            )
+        tissue = ("tissue_contact_timeconst_s", "tissue_contact_dmin", "tissue_contact_dmax")
+        changed = [k for k in tissue if getattr(self, k) != getattr(SceneConfig, k)]
+        if self.tier == Tier.RIGID and changed:
+            raise ConfigError(
+                f"'scene.{changed[0]}' applies to the soft head (tiers mocap and arm); the rigid tier's tissue "
+                "geoms have their own contact softness standing in for the tissue: remove the key",
+                key=f"scene.{changed[0]}",
             )
         try:
             resolve_integrator(self.integrator, soft_head=self.tier != Tier.RIGID)

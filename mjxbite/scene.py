@@ -75,6 +75,10 @@ LIP_ZONE_DEPTH_M = 0.012
 #: The spoon-tissue contact's time constant (s): MuJoCo's default solref, which the scenes used before it
 #: was an option (SceneOptions.tissue_contact_timeconst_s, :func:`_tissue_contact`).
 TISSUE_CONTACT_TIMECONST_S = 0.02
+#: The spoon-tissue contact's impedance (solimp dmin, dmax) over a 1 mm width of penetration: MuJoCo's
+#: default (0.9, 0.95), which the scenes used before it was an option.
+TISSUE_CONTACT_IMPEDANCE = (0.9, 0.95)
+TISSUE_CONTACT_WIDTH_M = 0.001
 #: Arm base in the mouth/world frame: in front of and below the mouth, facing it, within easy reach.
 ARM_BASE_POS = (0.42, 0.0, -0.30)
 
@@ -110,6 +114,8 @@ class SceneOptions:
     robot: str = "xarm6"
     spoon: str = "box"  # a SpoonKind: which registered spoon (mjxbite.spoon.SPOONS) the scene holds
     tissue_contact_timeconst_s: float = TISSUE_CONTACT_TIMECONST_S
+    tissue_contact_dmin: float = TISSUE_CONTACT_IMPEDANCE[0]
+    tissue_contact_dmax: float = TISSUE_CONTACT_IMPEDANCE[1]
 
 
 @dataclass(frozen=True)
@@ -443,17 +449,26 @@ def _finish(
 
 
 def _tissue_contact(spec: mujoco.MjSpec, options: SceneOptions) -> None:
-    """The spoon-tissue contact's own softness: the flex's solref, made the contact's by priority.
+    """The spoon-tissue contact's own softness (solref, solimp) on the flex, made its contacts' by priority.
 
-    MuJoCo's contact is a spring-damper of time constant ``solref[0]``; MuJoCo Warp merges flex contacts
-    within 1 mm of each other, where C MuJoCo keeps each (geom, element) pair's, so the same touch is
-    about half as stiff on MuJoCo Warp and the softer the contact the more the engines differ
+    A MuJoCo contact is a soft constraint: time constant ``solref[0]``, and an impedance d (solimp's
+    dmin..dmax over the penetration width) that leaves a share (1 - d) / d of each contact row's force to
+    regularisation. MuJoCo Warp merges flex contacts within 1 mm of each other where C MuJoCo keeps each
+    (geom, element) pair's (about twice as many rows for the same touch), so the fewer rows of MuJoCo Warp
+    give way more, by up to that share: an impedance near 1 makes the two engines' forces agree
     (docs/equivalence.md). Priority hands the flex's solref and solimp to its contacts unmixed; its
     friction, 0.5, is what the larger of the two frictions gave before.
     """
     for flex in spec.flexes:
         flex.priority = 1
         flex.solref = [options.tissue_contact_timeconst_s, 1.0]
+        flex.solimp = [
+            options.tissue_contact_dmin,
+            options.tissue_contact_dmax,
+            TISSUE_CONTACT_WIDTH_M,
+            0.5,
+            2.0,
+        ]
 
 
 def _build_mocap(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -> Scene:

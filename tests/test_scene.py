@@ -239,9 +239,11 @@ def test_scene_options_and_the_scene_config_section_agree():
 
 def test_the_tissue_contact_time_constant_reaches_the_spoons_contacts(head):
     # The spoon pushed 15 mm into the closed lips: every spoon-flex contact carries the configured
-    # solref, not an average with the spoon geom's own (MuJoCo's default), and the friction that the
+    # solref and solimp, not an average with the spoon geom's own (MuJoCo's default), and the friction that the
     # larger of the two gave before (the tissue's).
-    scene = _build(head, "mocap", tissue_contact_timeconst_s=0.01)
+    scene = _build(
+        head, "mocap", tissue_contact_timeconst_s=0.01, tissue_contact_dmin=0.95, tissue_contact_dmax=0.99
+    )
     model = scene.model
     data = mujoco.MjData(model)
     adr = model.jnt_qposadr[model.body("spoon").jntadr[0]]
@@ -251,6 +253,7 @@ def test_the_tissue_contact_time_constant_reaches_the_spoons_contacts(head):
     assert flex_contacts, "the spoon pushed into the lips touches no flex"
     for con in flex_contacts:
         np.testing.assert_allclose(con.solref, [0.01, 1.0])
+        np.testing.assert_allclose(con.solimp, [0.95, 0.99, 0.001, 0.5, 2.0])
         assert con.friction[0] == pytest.approx(0.5)
     np.testing.assert_allclose(
         _build(head, "arm", tissue_contact_timeconst_s=0.01).model.flex_solref[0], [0.01, 1]
@@ -259,6 +262,7 @@ def test_the_tissue_contact_time_constant_reaches_the_spoons_contacts(head):
 
 
 def test_a_tissue_contact_faster_than_two_steps_or_on_the_rigid_tier_is_refused():
+    # ... or one whose impedance falls with penetration
     from mjxbite.config import ConfigError, default_config, with_overrides
 
     cfg = default_config()
@@ -266,3 +270,7 @@ def test_a_tissue_contact_faster_than_two_steps_or_on_the_rigid_tier_is_refused(
         with_overrides(cfg, {"scene.tissue_contact_timeconst_s": 0.0015})
     with pytest.raises(ConfigError, match=r"scene\.tissue_contact_timeconst_s.*rigid.*remove the key"):
         with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_timeconst_s": 0.01})
+    with pytest.raises(ConfigError, match=r"scene\.tissue_contact_dmax.*rigid"):
+        with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_dmax": 0.99})
+    with pytest.raises(ConfigError, match=r"scene\.tissue_contact_dmin.*exceeds"):
+        with_overrides(cfg, {"scene.tissue_contact_dmin": 0.99})
