@@ -103,7 +103,7 @@ for step in "$@"; do
         --force --no-progress --no-report 2>&1 | tee "$OUT/panel_cpu.log" | tail -8
       python3 benchmarks/compare_results.py /tmp/panel_cpu.h5 /tmp/panel_warp.h5 | tee "$OUT/panel_compare.txt" ;;
     panel-var)
-      # The panel on MuJoCo Warp once per setting of PANEL_VARS ("TAG:KEY=VALUE ...", e.g.
+      # The panel on MuJoCo Warp once per setting of PANEL_VARS ("TAG:KEY=VALUE[+KEY=VALUE] ...", e.g.
       # "cg10:scene.iterations=10 dt05:scene.timestep_s=5e-4"), all at once on the one GPU (twelve worlds
       # leave it mostly idle), each compared with the panel step's MuJoCo Warp and C MuJoCo runs; the tags
       # in PANEL_CPU_TAGS also run on C MuJoCo (PANEL_CPU_WORKERS threads each), compared with their Warp run
@@ -112,8 +112,9 @@ for step in "$@"; do
         engines=warp; [[ " ${PANEL_CPU_TAGS:-} " == *" $tag "* ]] && engines="warp cpu"
         for engine in $engines; do
           name=$tag; [ "$engine" = cpu ] && name=cpu_$tag
+          sets=(); IFS=+ read -ra kvs <<< "${var#*:}"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done
           /usr/bin/time -f "$name wall %e s" python3 -m mjxbite.sweep sweeps/panel.toml --engine $engine --strict-engine \
-            --set "${var#*:}" --set run.workers="${PANEL_CPU_WORKERS:-8}" --out "/tmp/panel_$name.h5" --force \
+            "${sets[@]}" --set run.workers="${PANEL_CPU_WORKERS:-8}" --out "/tmp/panel_$name.h5" --force \
             --no-progress --no-report > "$OUT/panel_$name.log" 2>&1 &
         done
       done
