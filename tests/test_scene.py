@@ -271,6 +271,6 @@ def test_a_tissue_contact_faster_than_two_steps_or_on_the_rigid_tier_is_refused(
     with pytest.raises(ConfigError, match=r"scene\.tissue_contact_timeconst_s.*rigid.*remove the key"):
         with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_timeconst_s": 0.01})
     with pytest.raises(ConfigError, match=r"scene\.tissue_contact_dmax.*rigid"):
-        with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_dmax": 0.99})
+        with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_dmax": 0.97})
     with pytest.raises(ConfigError, match=r"scene\.tissue_contact_dmin.*exceeds"):
-        with_overrides(cfg, {"scene.tissue_contact_dmin": 0.99})
+        with_overrides(cfg, {"scene.tissue_contact_dmin": 0.995})
