@@ -397,14 +397,14 @@ class SceneConfig:
     #: Which spoon (mjxbite.spoon, docs/spoon.md): "box" (default, the original box bowl) or "soup".
     spoon: str = _f("box", choices=values(SpoonKind))
     #: The spoon-tissue contact's time constant (solref[0], damping ratio 1; soft tiers): MuJoCo's default
-    #: 0.02 s. At 0.01 s both engines' soft force rose alike, by ~7% (docs/equivalence.md).
+    #: 0.02 s. Stiffer contacts leave less of the force to the contact's own softness, which MuJoCo Warp
+    #: and C MuJoCo treat differently (docs/equivalence.md).
     tissue_contact_timeconst_s: float = _f(0.02, lo=0.0, hi=1.0, lo_open=True)
-    #: Its impedance over 1 mm of penetration (MuJoCo's solimp dmin, dmax): a contact row leaves (1 - d) / d
-    #: of its force to regularisation, which makes the force depend on how many rows a collider makes for
-    #: one touch. At MuJoCo's default (0.9, 0.95; results before 2026-12-17) MuJoCo Warp's soft force was
-    #: ~5% under C MuJoCo's, at (0.95, 0.99) within 3.4% (docs/equivalence.md).
-    tissue_contact_dmin: float = _f(0.95, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
-    tissue_contact_dmax: float = _f(0.99, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    #: Its impedance over 1 mm of penetration (MuJoCo's solimp dmin, dmax; default MuJoCo's 0.9, 0.95): a
+    #: contact row leaves (1 - d) / d of its force to regularisation, which makes the force depend on how
+    #: many rows a collider makes for one touch; nearer 1, the engines agree (docs/equivalence.md).
+    tissue_contact_dmin: float = _f(0.9, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    tissue_contact_dmax: float = _f(0.95, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
 
     def __post_init__(self) -> None:
         _validate_fields(self, "scene")
@@ -1040,9 +1040,6 @@ def results_config_text(cfg: SweepConfig) -> str:
 PREDATED_DEFAULTS: dict[str, Any] = {
     # the default until the exit study compared the pivots (docs/trajectory.md, "The exit pivot")
     "timing.exit_pivot": ExitPivot.LIP_CENTRE.value,
-    # MuJoCo's default impedance, until the engines were compared on it (docs/equivalence.md)
-    "scene.tissue_contact_dmin": 0.9,
-    "scene.tissue_contact_dmax": 0.95,
 }
 
 

@@ -75,12 +75,9 @@ LIP_ZONE_DEPTH_M = 0.012
 #: The spoon-tissue contact's time constant (s): MuJoCo's default solref, which the scenes used before it
 #: was an option (SceneOptions.tissue_contact_timeconst_s, :func:`_tissue_contact`).
 TISSUE_CONTACT_TIMECONST_S = 0.02
-#: The spoon-tissue contact's impedance (solimp dmin, dmax) over a 1 mm width of penetration. MuJoCo's
-#: default, (0.9, 0.95), left 5-11% of each contact row's force to regularisation, and MuJoCo Warp's soft
-#: force came out ~5% under C MuJoCo's for it (its merged contacts: fewer rows); at (0.95, 0.99) the two
-#: agree within 3.4% (docs/equivalence.md, "The contact's impedance"). Scenes before 2026-12-17 used
-#: MuJoCo's default (config.PREDATED_DEFAULTS).
-TISSUE_CONTACT_IMPEDANCE = (0.95, 0.99)
+#: The spoon-tissue contact's impedance (solimp dmin, dmax) over a 1 mm width of penetration: MuJoCo's
+#: default (0.9, 0.95), which the scenes used before it was an option.
+TISSUE_CONTACT_IMPEDANCE = (0.9, 0.95)
 TISSUE_CONTACT_WIDTH_M = 0.001
 #: Arm base in the mouth/world frame: in front of and below the mouth, facing it, within easy reach.
 ARM_BASE_POS = (0.42, 0.0, -0.30)
