@@ -331,7 +331,11 @@ def _set_options(spec: mujoco.MjSpec, options: SceneOptions, has_flex: bool) -> 
     spec.option.iterations = options.iterations
     spec.option.tolerance = options.tolerance
     spec.option.gravity = [0, 0, -9.81] if options.gravity else [0, 0, 0]
-    spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    # No mjENBL_ENERGY: with it, C MuJoCo's kinetic-energy sensor copies data.energy before this step
+    # computes it, so it reads the previous step's energy, and in an MjData that last ran another
+    # trajectory (mujoco.batch's threads, the engine's MjData rounds) that trajectory's: a healthy bite
+    # stepped after a blown-up one read 35.7 J and was labelled diverged. Without it the sensor computes
+    # the energy itself, at its step (and MuJoCo Warp computes it whenever there is such a sensor).
 
 
 #: The kinematic spoon is a free body welded to its mocap target: contacts then act on real degrees of

@@ -274,3 +274,23 @@ def test_a_tissue_contact_faster_than_two_steps_or_on_the_rigid_tier_is_refused(
         with_overrides(cfg, {"scene.tier": "rigid", "scene.tissue_contact_dmax": 0.97})
     with pytest.raises(ConfigError, match=r"scene\.tissue_contact_dmin.*exceeds"):
         with_overrides(cfg, {"scene.tissue_contact_dmin": 0.995})
+
+
+def test_the_kinetic_energy_sensor_reads_the_state_it_was_given(head):
+    # The readout's blow-up check reads this sensor, and mujoco.batch's threads reuse their MjData from
+    # one trajectory to the next: after a fast one, the next must not report the old energy.
+    model = _build(head, "mocap").model
+    adr = model.sensor_adr[model.sensor(KINETIC_SENSOR).id]
+    spoon_dof = model.jnt_dofadr[model.body("spoon").jntadr[0]]
+    used = mujoco.MjData(model)
+    used.qvel[spoon_dof : spoon_dof + 3] = [5.0, 0.0, 0.0]
+    mujoco.mj_step(model, used)
+    assert used.sensordata[adr] > 1.0
+    fresh = mujoco.MjData(model)
+    integration = mujoco.mjtState.mjSTATE_INTEGRATION
+    state = np.empty(mujoco.mj_stateSize(model, integration))
+    mujoco.mj_getState(model, fresh, state, integration)
+    mujoco.mj_setState(model, used, state, integration)
+    mujoco.mj_step(model, used)
+    mujoco.mj_step(model, fresh)
+    assert used.sensordata[adr] == pytest.approx(fresh.sensordata[adr], abs=1e-9)

@@ -26,11 +26,10 @@ _SUPPORTED_INTEGRATORS = {mujoco.mjtIntegrator.mjINT_EULER, mujoco.mjtIntegrator
 
 
 def _sensorless_model(scene: Scene) -> mujoco.MjModel:
-    """The scene without sensors or the energy flag (MJX-JAX supports neither here)."""
+    """The scene without sensors (MJX-JAX supports none of them here)."""
     spec = mujoco.MjSpec.from_string(scene.xml)
     for sensor in list(spec.sensors):
         spec.delete(sensor)
-    spec.option.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_ENERGY)
     return spec.compile()
 
 
