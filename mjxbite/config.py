@@ -397,8 +397,7 @@ class SceneConfig:
     #: Which spoon (mjxbite.spoon, docs/spoon.md): "box" (default, the original box bowl) or "soup".
     spoon: str = _f("box", choices=values(SpoonKind))
     #: The spoon-tissue contact's time constant (solref[0], damping ratio 1; soft tiers): MuJoCo's default
-    #: 0.02 s. Stiffer contacts leave less of the force to the contact's own softness, which MuJoCo Warp
-    #: and C MuJoCo treat differently (docs/equivalence.md).
+    #: 0.02 s. At 0.01 s both engines' soft force rose alike, by 7-8% (docs/equivalence.md).
     tissue_contact_timeconst_s: float = _f(0.02, lo=0.0, hi=1.0, lo_open=True)
     #: Its impedance over 1 mm of penetration (MuJoCo's solimp dmin, dmax; default MuJoCo's 0.9, 0.95): a
     #: contact row leaves (1 - d) / d of its force to regularisation, which makes the force depend on how

@@ -331,6 +331,7 @@ def _set_options(spec: mujoco.MjSpec, options: SceneOptions, has_flex: bool) -> 
     spec.option.iterations = options.iterations
     spec.option.tolerance = options.tolerance
     spec.option.gravity = [0, 0, -9.81] if options.gravity else [0, 0, 0]
+    _tissue_contact(spec, options)  # the flex's, if the scene has one
     # No mjENBL_ENERGY: with it, C MuJoCo's kinetic-energy sensor copies data.energy before this step
     # computes it, so it reads the previous step's energy, and in an MjData that last ran another
     # trajectory (mujoco.batch's threads, the engine's MjData rounds) that trajectory's: a healthy bite
@@ -478,7 +479,6 @@ def _tissue_contact(spec: mujoco.MjSpec, options: SceneOptions) -> None:
 def _build_mocap(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -> Scene:
     spec = head.spec()
     _set_options(spec, options, has_flex=True)
-    _tissue_contact(spec, options)
     _mocap_spoon(spec, options)
     return _finish("mocap", spec, head.info, options, cap_nm, head_xml=head.xml)
 
@@ -491,7 +491,6 @@ def _build_arm(head: BuiltHead, options: SceneOptions, cap_nm: float | None) -> 
     desc = get_robot(options.robot)
     spec = head.spec()
     _set_options(spec, options, has_flex=True)
-    _tissue_contact(spec, options)
     arm = build_arm_spec(desc)
     frame = spec.worldbody.add_frame(pos=list(ARM_BASE_POS), quat=[0, 0, 0, 1])  # base faces -x
     spec.attach(arm, frame=frame, prefix="arm_")
