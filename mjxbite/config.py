@@ -47,6 +47,7 @@ from mjxbite.types import (
     ForceLimit,
     Integrator,
     SettleMode,
+    SkinningRule,
     Solver,
     SpoonKind,
     Tier,
@@ -353,6 +354,10 @@ class HeadConfig:
     #: Stable Neo-Hookean), "stvk" or "stable_neo_hookean" set it on any head (same mesh): compare heads
     #: on one energy, which moves the forces up to 3x on a refined head (docs/convergence.md).
     elastic_model: str = _f("built", choices=("built", *values(ElasticModel)))
+    #: How the tissue is tied to the bones: "built" keeps the head's own ties (the shipped head's are the
+    #: paper's contacts rule), "contacts" or "footprint" tie any head again by that rule, same mesh
+    #: (``mjxbite.head.reskin``; footprint: the same stiffness per bone area on every build).
+    skinning: str = _f("built", choices=("built", *values(SkinningRule)))
 
     def __post_init__(self) -> None:
         _validate_fields(self, "head")

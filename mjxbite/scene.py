@@ -41,7 +41,15 @@ from mjxbite.readout import (
 )
 from mjxbite.spoon import Spoon, spoon_for
 from mjxbite.trajectory import TrajectoryBatch
-from mjxbite.types import ElasticModel, ForceLimit, Integrator, Solver, resolve_integrator, values
+from mjxbite.types import (
+    ElasticModel,
+    ForceLimit,
+    Integrator,
+    SkinningRule,
+    Solver,
+    resolve_integrator,
+    values,
+)
 
 if TYPE_CHECKING:
     from mjxbite.config import SweepConfig
@@ -640,11 +648,12 @@ def controls_for(scene: Scene, plan: TrajectoryBatch) -> Controls:
 
 
 def head_from_config(cfg: SweepConfig) -> BuiltHead:
-    """The config's head (shipped, cached or a built folder), refined at the lips if the config says so,
-    with the config's element energy, material and tendons."""
+    """The config's head (shipped, cached or a built folder), skinned again and refined at the lips if
+    the config says so, with the config's element energy, material and tendons."""
     from mjxbite.head.build import HeadOptions, SoftMaterial, default_head, load_head, with_elastic_model
     from mjxbite.head.material import with_material
     from mjxbite.head.refine import refined_head
+    from mjxbite.head.reskin import reskinned_head
     from mjxbite.head.skinning import TendonMaterial
 
     hc = cfg.head
@@ -652,6 +661,8 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
         head = default_head(HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement()))
     else:
         head = load_head(hc.source)
+    if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
+        head = reskinned_head(head, SkinningRule(hc.skinning))
     if hc.lip_max_edge_mm > 0:
         head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0)
     if hc.elastic_model != "built":

@@ -130,6 +130,21 @@ class ElasticModel(enum.StrEnum):
     STABLE_NEO_HOOKEAN = "stable_neo_hookean"
 
 
+class SkinningRule(enum.StrEnum):
+    """How the soft head is tied to its bones (``mjxbite.head.skinning``).
+
+    ``contacts`` is the paper's eq. 1: each skull-flex contact at rest takes its nearest unused vertex,
+    every tie of a bone an equal share of its stiffness. Where contacts crowd, the injective map reaches
+    vertices 20-30 mm from the bone (the lower lip, on some builds), so how widely the jaw grips the lips
+    is fTetWild's choice (docs/convergence.md). ``footprint`` ties the bone surface that lies in the
+    tissue, each patch to a corner of the element it lies in (not injective), each tie's share of its
+    bone's stiffness its patch's area: the same footprint and stiffness per area on every build.
+    """
+
+    CONTACTS = "contacts"
+    FOOTPRINT = "footprint"
+
+
 class SpoonKind(enum.StrEnum):
     """Which spoon the scene holds (``mjxbite.spoon.SPOONS``, ``docs/spoon.md``)."""
 

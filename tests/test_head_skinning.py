@@ -257,3 +257,166 @@ def test_a_mesh_short_of_vertices_for_the_skull_contacts_is_made_again_finer(mon
     assert f"tetrahedralising to ~{raised} vertices (fTetWild)" in said
     assert any("more contacts than the" in line for line in said)
     assert head.info["nvertex"] == second_vertices and head.info["nskull_contacts"] <= second_vertices
+
+
+# --- the footprint rule ---------------------------------------------------------------------------------
+
+
+def _one_tet() -> TetMesh:
+    return TetMesh(
+        np.array([[0, 0, 0], [0.01, 0, 0], [0, 0.01, 0], [0, 0, 0.01]], float), np.array([[0, 1, 2, 3]])
+    )
+
+
+def test_footprint_shares_each_triangle_among_its_elements_corners_by_barycentric_weight():
+    from mjxbite.head.skinning import footprint_ties
+
+    tets = _one_tet()
+    centres = np.array(
+        [
+            [0.0, 0.0, 0.0],  # on corner 0: all of it there
+            [0.0025, 0.0025, 0.0025],  # the centroid: a quarter to each corner
+            [0.02, 0.0, 0.0],  # outside the tissue: ties nothing
+            [0.005, 0.0, 0.0],  # half way along edge 0-1, another bone
+        ]
+    )
+    areas = np.array([1.0, 2.0, 5.0, 4.0])
+    bones = np.array([7, 7, 7, 9])
+    vertex, bone, held, inside = footprint_ties(centres, areas, bones, tets)
+    assert inside == 3
+    got = {(int(b), int(v)): h for v, b, h in zip(vertex, bone, held, strict=True)}
+    assert got == pytest.approx(
+        {(7, 0): 1.5, (7, 1): 0.5, (7, 2): 0.5, (7, 3): 0.5, (9, 0): 2.0, (9, 1): 2.0}
+    )
+    assert held.sum() == pytest.approx(7.0)  # every area inside is held, none twice
+
+
+def test_footprint_shares_keep_the_necks_reference_share_and_each_bones_total():
+    from mjxbite.head.skinning import REFERENCE_NECK_TIES, REFERENCE_TENDONS, footprint_shares
+
+    bodies = np.array([1, 1, 1, 2, 2, 1, 1])
+    areas = np.array([1.0, 3.0, 0.0, 2.0, 2.0, 0.0, 0.0])
+    neck = np.array([False, False, False, False, False, True, True])
+    shares = footprint_shares(bodies, areas, neck, skull_body=1)
+    neck_share = REFERENCE_NECK_TIES / REFERENCE_TENDONS["skull"]
+    np.testing.assert_allclose(shares[neck], neck_share / 2)
+    np.testing.assert_allclose(shares[:3], (1 - neck_share) * np.array([0.25, 0.75, 0.0]))
+    np.testing.assert_allclose(shares[3:5], 0.5)
+    assert shares[bodies == 1].sum() == pytest.approx(1.0) and shares[bodies == 2].sum() == pytest.approx(1.0)
+
+
+@pytest.fixture(scope="module")
+def coarse_build(procedural_surface):
+    from mjxbite.head.build import build_head
+
+    return build_head(procedural_surface, HeadOptions(vertices=150))
+
+
+def _ties(head) -> tuple[list[tuple[str, str]], np.ndarray]:
+    """Each skin tie's (vertex body, bone), sorted, and its anchor's position on the bone."""
+    spec = head.spec()
+    rows = sorted(
+        (spec.site(t.name).parent.name, spec.site("anchor_" + t.name[5:]).parent.name, t.name[5:])
+        for t in spec.tendons
+        if t.name.startswith("skin_")
+    )
+    return [r[:2] for r in rows], np.array([spec.site("anchor_" + r[2]).pos for r in rows])
+
+
+def test_reskin_by_contacts_gives_a_builds_own_ties_again(coarse_build, procedural_surface):
+    """Reskinning keeps the mesh and only makes the ties again: by the rule the head was built with, the
+    same ties (vertex, bone, anchor) come back, so a comparison of rules on one build is the rules'."""
+    from mjxbite.head.reskin import reskin
+
+    again = reskin(coarse_build, "contacts", surface=procedural_surface.mesh)
+    (pairs, anchors), (built_pairs, built_anchors) = _ties(again), _ties(coarse_build)
+    assert pairs == built_pairs
+    np.testing.assert_allclose(anchors, built_anchors, atol=1e-6)  # MJCF's 6 significant digits
+    for key in ("ntendon", "ntendon_mandible", "nneck_anchors", "nskull_contacts"):
+        assert again.info[key] == coarse_build.info[key], key
+    assert again.info["reskinned_from"] == "contacts"
+
+
+def _stiffness_by_bone(head) -> tuple[dict[str, float], dict[str, float]]:
+    """Each bone's total tendon stiffness, and the share of the mandible's within 30 mm of the lip centre."""
+    model = head.spec().compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    total: dict[str, float] = {}
+    near_lips = 0.0
+    for t in range(model.ntendon):
+        k = model.tendon(t).name[5:]
+        bone = model.body(model.site_bodyid[model.site("anchor_" + k).id]).name
+        total[bone] = total.get(bone, 0.0) + model.tendon_stiffness[t]
+        if bone == "mandible" and np.linalg.norm(data.site_xpos[model.site("skin_" + k).id]) < 0.03:
+            near_lips += model.tendon_stiffness[t]
+    return total, {"mandible_near_lips": near_lips / total["mandible"]}
+
+
+def test_footprint_ties_the_same_bone_area_on_any_build_and_keeps_the_jaws_grip_off_the_lips(
+    coarse_build, procedural_surface
+):
+    """The contacts rule's injective map reaches the lower lip where contacts crowd: 7% of the shipped
+    head's mandible stiffness holds tissue within 30 mm of the lip centre, about 30 mm in front of the
+    chin. The footprint ties the bone's own surface: the same area on two fTetWild builds of one surface
+    (which differ inside), each bone's total kept, and the jaw's grip where the bone is."""
+    from mjxbite.head.build import build_head
+    from mjxbite.head.reskin import reskin
+    from mjxbite.head.skinning import REFERENCE_TENDONS
+
+    second = build_head(procedural_surface, HeadOptions(vertices=150))
+    footprints = [reskin(head, "footprint") for head in (coarse_build, second)]
+    areas = [fp.info["footprint_area_m2"] for fp in footprints]
+    for bone in ("skull", "mandible"):
+        assert areas[0][bone] == pytest.approx(areas[1][bone], rel=0.005), bone
+    assert 0.008 < areas[0]["mandible"] < 0.016  # ~100-120 cm2 of the procedural mandible lies in tissue
+    for fp in footprints:
+        total, _ = _stiffness_by_bone(fp)
+        for bone, n in REFERENCE_TENDONS.items():
+            assert total[bone] == pytest.approx(500.0 * n, rel=1e-5), bone  # MJCF: 6 digits a tendon
+        assert fp.info["skinning"] == "footprint" and fp.info["reskinned_from"] == "contacts"
+    shipped = default_head()
+    assert _stiffness_by_bone(shipped)[1]["mandible_near_lips"] > 0.05
+    assert _stiffness_by_bone(reskin(shipped, "footprint"))[1]["mandible_near_lips"] < 0.02
+
+
+def test_setting_the_tendon_material_again_keeps_the_footprints_shares(coarse_build):
+    from mjxbite.head.reskin import reskin
+    from mjxbite.head.skinning import REFERENCE_TENDONS, TendonMaterial, set_tendon_material
+
+    spec = reskin(coarse_build, "footprint").spec()
+    before = spec.compile().tendon_stiffness.copy()
+    assert before.max() > 5 * before.min()  # the shares differ by area, not one per tie
+    set_tendon_material(spec, TendonMaterial(stiffness_n_per_m=1000.0, damping_ns_per_m=4.0))
+    model = spec.compile()
+    np.testing.assert_allclose(model.tendon_stiffness, 2.0 * before, rtol=1e-5)  # MJCF: 6 digits
+    np.testing.assert_allclose(model.tendon_damping, 4.0 * model.tendon_stiffness / 1000.0, rtol=1e-5)
+    assert model.tendon_stiffness.sum() == pytest.approx(1000.0 * sum(REFERENCE_TENDONS.values()), rel=1e-5)
+    flat = set_tendon_material(spec, TendonMaterial(normalisation="per_tendon"))
+    assert set(flat.values()) == {1.0} and np.all(spec.compile().tendon_stiffness == 500.0)
+
+
+def test_a_config_skins_its_head_again_and_the_cli_reskins_a_folder(tmp_path, capsys):
+    from mjxbite.config import ConfigError, default_config, with_overrides
+    from mjxbite.head.__main__ import main
+    from mjxbite.head.build import SHIPPED_DEFAULT_DIR, load_head
+    from mjxbite.scene import head_from_config
+
+    head = head_from_config(with_overrides(default_config(), {"head.skinning": "footprint"}))
+    assert head.info["skinning"] == "footprint" and head.info["ntendon"] != default_head().info["ntendon"]
+    assert head_from_config(with_overrides(default_config(), {"head.skinning": "contacts"})).xml == (
+        head_from_config(default_config()).xml
+    )  # the shipped head is a contacts build: kept as it is
+    with pytest.raises(ConfigError, match="'head.skinning' must be one of"):
+        with_overrides(default_config(), {"head.skinning": "area"})
+    out = tmp_path / "fp"
+    assert main(["reskin", str(SHIPPED_DEFAULT_DIR), "--out", str(out), "--skinning", "footprint"]) == 0
+    assert "skinned" in capsys.readouterr().out
+    written = load_head(out)
+    assert (
+        written.info["skinning"] == "footprint"
+        and (out / "surface.stl").is_file() == (SHIPPED_DEFAULT_DIR / "surface.stl").is_file()
+    )
+    assert written.info["ntendon"] == head.info["ntendon"]
+    assert main(["reskin", str(out), "--out", str(out), "--skinning", "contacts"]) == 2
+    assert "the head being skinned again" in capsys.readouterr().err

@@ -5,12 +5,13 @@
                                  [--vertices 342] [--young PA --poisson NU] [--rest-jaw-deg 15]
                                  [--mass-distribution even|volume] [--envelope-mm MM]
                                  [--mouth-vertices N --mouth-radius-mm 75] [--max-tie-compression 0.5]
-                                 [--elastic-model stable_neo_hookean|stvk]
+                                 [--elastic-model stable_neo_hookean|stvk] [--skinning contacts|footprint]
                                  [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44] [--attempts 3 | --no-check]
     python -m mjxbite.head check DIR
     python -m mjxbite.head refine DIR --out DIR2 --max-edge-mm 7 [--radius-mm 30] [--depth-mm 0]
+    python -m mjxbite.head reskin DIR --out DIR2 --skinning footprint|contacts
     python -m mjxbite.head inspect --mesh PATH [--preview PNG] [--units m --up y --forward z --mouth X,Y,Z]
 
 Without ``--skull`` the procedural skull is fitted. ``--skull`` / ``--jaw`` give an upper skull and a
@@ -40,6 +41,12 @@ element can stay inverted (heads built before 2026-12-16, the shipped one among 
 ``build`` checks the head it built as ``check`` does and rebuilds while the check fails, at most
 ``--attempts`` builds (fTetWild's mesh differs per build); the last build is written either way, and
 the exit status is the check's.
+
+``--skinning`` picks how the tissue is tied to the bones: ``contacts`` (the paper's eq. 1: each
+skull-flex contact's nearest unused vertex, every tie of a bone an equal share of its stiffness) or
+``footprint`` (the bone surface inside the tissue, each patch held by the corners of its element, each
+tie's share its area: the same stiffness per bone area on every build; docs/convergence.md).
+``reskin`` ties a built head again by the other rule, same mesh (``mjxbite.head.reskin``).
 
 ``refine`` bisects a built head's elements near the lips (and along the cavity with ``--depth-mm``)
 until none there has an edge over ``--max-edge-mm``, keeping its surface, skinning and labels
@@ -76,6 +83,7 @@ from mjxbite.head.skullmesh import SkullMeshes
 from mjxbite.head.surface import HeadShape, load_surface, procedural_head
 from mjxbite.head.teeth import TeethSelection
 from mjxbite.head.tetra import MouthRefinement
+from mjxbite.types import SkinningRule
 
 if TYPE_CHECKING:
     from mjxbite.head.check import HeadCheck
@@ -179,6 +187,13 @@ def _parser() -> argparse.ArgumentParser:
         "or stvk (MuJoCo's default, as heads were built before 2026-12-16)",
     )
     b.add_argument(
+        "--skinning",
+        default=HeadOptions().skinning,
+        choices=list(SkinningRule),
+        help="how the tissue is tied to the bones: contacts (the paper's eq. 1) or footprint (the bone "
+        "area in the tissue, the same on every build; docs/convergence.md)",
+    )
+    b.add_argument(
         "--mouth-vertices",
         type=positive_int,
         help="grade the mesh: decimate the surface around the mouth as finely as a uniform N-vertex "
@@ -239,6 +254,13 @@ def _parser() -> argparse.ArgumentParser:
         default=0.0,
         help="also along the mouth's axis this far behind the lips, where the bowl presses (default 0)",
     )
+
+    s = sub.add_parser(
+        "reskin", help="tie a head folder's tissue to its bones again by another rule, same mesh"
+    )
+    s.add_argument("dir", help="head folder to skin again")
+    s.add_argument("--out", required=True, help="output folder (a new one: the source stays as it is)")
+    s.add_argument("--skinning", required=True, choices=list(SkinningRule), help="the rule to tie by")
 
     i = sub.add_parser(
         "inspect", help="what a mesh looks like before a build: units, parts, holes, up, forward, mouth"
@@ -316,6 +338,7 @@ def _build(args: argparse.Namespace) -> int:
         envelope_m=None if args.envelope_mm is None else args.envelope_mm / 1000.0,
         max_tie_compression=args.max_tie_compression,
         elastic_model=args.elastic_model,
+        skinning=args.skinning,
         mouth=None
         if args.mouth_vertices is None
         else MouthRefinement(surface_vertices=args.mouth_vertices, radius_m=args.mouth_radius_mm / 1000.0),
@@ -402,6 +425,24 @@ def _refine(args: argparse.Namespace) -> int:
     return 0
 
 
+def _reskin(args: argparse.Namespace) -> int:
+    from mjxbite.head.reskin import reskin_folder
+
+    source, out = Path(args.dir), Path(args.out)
+    if out.resolve() == source.resolve():
+        raise HeadError(f"--out {out} is the head being skinned again: write it to a new folder")
+    head = reskin_folder(source, args.skinning)
+    write_head(head, out)
+    if (source / "surface.stl").is_file():  # the same surface: the mesh is unchanged
+        shutil.copyfile(source / "surface.stl", out / "surface.stl")
+    _say(
+        f"skinned {source} again by {args.skinning} (built by {head.info['reskinned_from']}): "
+        f"{head.info['ntendon']} tendons, {head.info['ntendon_mandible']} on the mandible; wrote {out}"
+    )
+    _say(f"check it before a sweep: python -m mjxbite.head check {out}")
+    return 0
+
+
 def _report(head: BuiltHead, result: HeadCheck) -> int:
     """Print the check's table, its verdict and hints on what to change; 0 if it passed, else 1."""
     from mjxbite.head.check import MAX_REST_SAG_M, MIN_LIP_OPENING_M
@@ -449,7 +490,13 @@ def _report(head: BuiltHead, result: HeadCheck) -> int:
 @handle_errors  # a user error (mjxbite.errors.Error) is one line "error: ..." and exit 2; a bug, a traceback
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    return {"build": _build, "check": _check, "inspect": _inspect, "refine": _refine}[args.command](args)
+    return {
+        "build": _build,
+        "check": _check,
+        "inspect": _inspect,
+        "refine": _refine,
+        "reskin": _reskin,
+    }[args.command](args)
 
 
 if __name__ == "__main__":

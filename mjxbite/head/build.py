@@ -23,7 +23,10 @@ from mjxbite.head.mass import MASS_DISTRIBUTIONS, set_vertex_masses
 from mjxbite.head.skinning import (
     TendonMaterial,
     add_tendons,
+    bone_surface,
     detect_skull_contacts,
+    footprint_shares,
+    footprint_ties,
     injective_nearest,
     proximity_order,
     release_crushing_ties,
@@ -42,7 +45,7 @@ from mjxbite.head.surface import HeadSurface, procedural_head
 from mjxbite.head.teeth import teeth_geoms
 from mjxbite.head.tetra import MouthRefinement, TetMesh, tet_quality, tetrahedralize
 from mjxbite.resources import shipped_head_dir
-from mjxbite.types import ElasticModel
+from mjxbite.types import ElasticModel, SkinningRule
 
 __all__ = [
     "ELASTIC_MODEL_TEXT",
@@ -55,6 +58,7 @@ __all__ = [
     "HeadError",
     "HeadOptions",
     "SoftMaterial",
+    "Ties",
     "build_head",
     "compile_model",
     "cached_head",
@@ -62,6 +66,7 @@ __all__ = [
     "elastic_model_of",
     "load_head",
     "neck_cut_normal",
+    "skin",
     "neck_cut_vertices",
     "with_elastic_model",
     "write_head",
@@ -139,14 +144,18 @@ class HeadOptions:
     #: The element energy (``ElasticModel``): SNH for new builds; heads built before 2026-12-16, the shipped
     #: one among them, are StVK (their head.json has no ``elastic_model``).
     elastic_model: ElasticModel = ElasticModel.STABLE_NEO_HOOKEAN
+    #: How the tissue is tied to the bones (``SkinningRule``): the paper's contacts, or the bone footprint.
+    skinning: SkinningRule = SkinningRule.CONTACTS
 
     def __post_init__(self) -> None:
-        try:
-            object.__setattr__(self, "elastic_model", ElasticModel(self.elastic_model))
-        except ValueError:
-            raise HeadError(
-                f"unknown elastic model {self.elastic_model!r}; choose one of {', '.join(ELASTIC3D)}"
-            ) from None
+        for name, kind in (("elastic_model", ElasticModel), ("skinning", SkinningRule)):
+            try:
+                object.__setattr__(self, name, kind(getattr(self, name)))
+            except ValueError:
+                raise HeadError(
+                    f"unknown {name.replace('_', ' ')} {getattr(self, name)!r}; "
+                    f"choose one of {', '.join(kind)}"
+                ) from None
 
 
 @dataclass
@@ -321,6 +330,88 @@ def _mesh_and_skull_contacts(
     return tets, spec, model, contacts, bodies
 
 
+@dataclass(frozen=True)
+class Ties:
+    """What skinning tied: the mandible's ties (after any release), the neck ties added (before it), the
+    ties released, and for the footprint rule the bone area each bone's ties hold."""
+
+    mandible_ties: int
+    neck_ties: int
+    contacts: int  # skull-flex contacts tied (contacts rule) or bone triangles tied (footprint rule)
+    released: int
+    footprint_area_m2: dict[str, float] | None
+
+    def info(self, options: HeadOptions) -> dict:
+        """head.json's records of the rule: none for a contacts build that released no tie, as before."""
+        info: dict = {}
+        if options.max_tie_compression is not None:
+            info["max_tie_compression"] = options.max_tie_compression
+            info["ties_released"] = self.released
+        if options.skinning != SkinningRule.CONTACTS:
+            info["skinning"] = str(options.skinning)
+            info["footprint_area_m2"] = self.footprint_area_m2
+        return info
+
+
+def skin(
+    spec: mujoco.MjSpec,
+    model: mujoco.MjModel,
+    tets: TetMesh,
+    bone_geoms: list[int],
+    neck: np.ndarray,
+    options: HeadOptions,
+    say: Callable[[str], None] | None = None,
+    contacts: tuple[np.ndarray, np.ndarray] | None = None,
+) -> Ties:
+    """Tie the tissue to the bones by the rule of ``options.skinning``, plus the ``neck`` vertices to the
+    skull, and add the tendons to ``spec``. ``model`` is ``spec`` compiled with the ``bone_geoms`` (the
+    skull's and mandible's, teeth apart) in contact with the flex and no skin tendons yet; ``contacts``:
+    its skull-flex contacts and their bodies (``detect_skull_contacts``) where the caller has them."""
+    say = say or (lambda _msg: None)
+    skull_id, mandible_id = model.body("skull").id, model.body("mandible").id
+    held = None
+    if options.skinning == SkinningRule.FOOTPRINT:
+        centres, areas, owners = bone_surface(model, bone_geoms)
+        vertex_ids, bodies, held, ntied = footprint_ties(centres, areas, owners, tets)
+        say(f"skinning: {len(vertex_ids)} ties hold {1e4 * held.sum():.0f} cm2 of bone in the tissue")
+    else:
+        # A mesh skull is each bone cut into convex pieces: count its contacts per bone, not per piece.
+        pieces = any(model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH for g in bone_geoms)
+        if contacts is None:
+            contacts = detect_skull_contacts(model, {skull_id, mandible_id}, one_per_element=pieces)
+        points, contact_bodies = contacts
+        order = proximity_order(points, tets.vertices)
+        vertex_ids, bodies = injective_nearest(points[order], tets.vertices), contact_bodies[order]
+        ntied = len(points)
+    # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
+    extra = np.array([i for i in neck if i not in set(vertex_ids.tolist())], dtype=np.int64)
+    vertex_ids = np.concatenate([vertex_ids, extra])
+    bodies = np.concatenate([bodies, np.full(len(extra), skull_id)])
+    is_neck = np.arange(len(vertex_ids)) >= len(vertex_ids) - len(extra)
+    keep = np.ones(len(vertex_ids), dtype=bool)
+    if options.max_tie_compression is not None:
+        closed = _closed_jaw_positions(model, tets.vertices[vertex_ids], bodies)
+        keep = release_crushing_ties(
+            tets.vertices[vertex_ids], closed, bodies, options.max_tie_compression, in_tissue=tets.contains
+        )
+        say(f"skinning: released {int(np.sum(~keep))} ties that closing the jaw would crush together")
+    vertex_ids, bodies, is_neck = vertex_ids[keep], bodies[keep], is_neck[keep]
+    shares = None
+    area = None
+    if held is not None:
+        held = np.concatenate([held, np.zeros(len(extra))])[keep]
+        shares = footprint_shares(bodies, held, is_neck, skull_id)
+        area = {name: float(held[bodies == model.body(name).id].sum()) for name in ("skull", "mandible")}
+    add_tendons(spec, model, FLEX_NAME, tets.vertices, vertex_ids, bodies, options.tendon, shares)
+    return Ties(
+        mandible_ties=int(np.sum(bodies == mandible_id)),
+        neck_ties=len(extra),
+        released=int(np.sum(~keep)),
+        contacts=ntied,
+        footprint_area_m2=area,
+    )
+
+
 def build_head(
     surface: HeadSurface,
     options: HeadOptions | None = None,
@@ -356,27 +447,13 @@ def build_head(
     tets, spec, model, contacts, bodies = _mesh_and_skull_contacts(surface, skull, options, say)
     quality = tet_quality(tets)
 
-    order = proximity_order(contacts, tets.vertices)
-    contacts, bodies = contacts[order], bodies[order]
     neck = neck_cut_vertices(tets, options.neck_anchor_m, neck_cut_normal(surface.mesh))
-    vertex_ids = injective_nearest(contacts, tets.vertices)
-    # The neck cut rests on the spine, which the skull primitives do not reach: tie it to the skull.
-    extra = np.array([i for i in neck if i not in set(vertex_ids.tolist())], dtype=np.int64)
-    vertex_ids = np.concatenate([vertex_ids, extra])
-    bodies = np.concatenate([bodies, np.full(len(extra), model.body("skull").id)])
-    released = 0
-    if options.max_tie_compression is not None:
-        closed = _closed_jaw_positions(model, tets.vertices[vertex_ids], bodies)
-        keep = release_crushing_ties(
-            tets.vertices[vertex_ids],
-            closed,
-            bodies,
-            options.max_tie_compression,
-            in_tissue=tets.contains,
-        )
-        vertex_ids, bodies, released = vertex_ids[keep], bodies[keep], int(np.sum(~keep))
-        say(f"skinning: released {released} ties that closing the jaw would crush together")
-    add_tendons(spec, model, FLEX_NAME, tets.vertices, vertex_ids, bodies, options.tendon)
+    bones = [
+        g
+        for g in range(model.ngeom)
+        if model.geom_bodyid[g] in (model.body("skull").id, model.body("mandible").id)
+    ]
+    ties = skin(spec, model, tets, bones, neck, options, say, contacts=(contacts, bodies))
     for part in (*skull.upper, *skull.mandible):
         geom = spec.geom(part.name)
         geom.contype = SKULL_BITS
@@ -402,9 +479,9 @@ def build_head(
         "nvertex": tets.nvert,
         "ntet": len(tets.tets),
         "ntendon": int(final.ntendon),
-        "ntendon_mandible": int(np.sum(bodies == model.body("mandible").id)),
+        "ntendon_mandible": ties.mandible_ties,
         "nskull_contacts": len(contacts),
-        "nneck_anchors": len(extra),
+        "nneck_anchors": ties.neck_ties,
         "nv": int(final.nv),
         "material": asdict(options.material),
         "tendon": asdict(options.tendon),
@@ -429,9 +506,7 @@ def build_head(
         info["mouth_refinement"] = asdict(options.mouth)
     if turned:  # only then: a head modelled at the layout's opening has the head.json it had
         info["mandible_turned_deg"] = turn_deg
-    if options.max_tie_compression is not None:  # likewise
-        info["max_tie_compression"] = options.max_tie_compression
-        info["ties_released"] = released
+    info.update(ties.info(options))
     if options.elastic_model != ElasticModel.STVK:  # likewise
         info["elastic_model"] = str(options.elastic_model)
     if fit is not None:  # only then: a procedural head's head.json stays as it was

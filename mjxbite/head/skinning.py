@@ -21,14 +21,21 @@ from mjxbite.errors import Error
 if TYPE_CHECKING:
     import mujoco
 
+    from mjxbite.head.tetra import TetMesh
+
 # MuJoCo is imported inside the functions that need it: mjxbite.config reads TendonMaterial's defaults
 # and TENDON_NORMALISATIONS without MuJoCo installed.
 
 __all__ = [
+    "FOOTPRINT_EDGE_M",
+    "REFERENCE_NECK_TIES",
     "SkinningError",
     "TendonMaterial",
     "add_tendons",
+    "bone_surface",
     "detect_skull_contacts",
+    "footprint_shares",
+    "footprint_ties",
     "injective_nearest",
     "proximity_order",
     "release_crushing_ties",
@@ -71,6 +78,12 @@ TENDON_NORMALISATIONS = ("per_bone_total", "per_tendon")
 #: 366 / 683 / 1235 vertices), which stiffened the whole attachment by 12-22% per refinement
 #: (docs/convergence.md); per bone, the total stays the shipped head's.
 REFERENCE_TENDONS = {"skull": 136, "mandible": 43}
+#: Of the shipped head's skull tendons, those at the neck cut (the spine, which the skull primitives do
+#: not reach): with the footprint rule the neck keeps this share of the skull's total, the bone area the rest.
+REFERENCE_NECK_TIES = 46
+#: The footprint rule cuts the bone surfaces into triangles no longer than this on a side: much finer
+#: than the tissue's elements (5-20 mm), so the tied area is the bone's to within a few per cent.
+FOOTPRINT_EDGE_M = 0.002
 
 
 def tendon_bones(spec: mujoco.MjSpec) -> dict[str, str]:
@@ -83,23 +96,28 @@ def tendon_bones(spec: mujoco.MjSpec) -> dict[str, str]:
 
 
 def set_tendon_material(spec: mujoco.MjSpec, material: TendonMaterial) -> dict[str, float]:
-    """Set every skin tendon of ``spec`` (``skin_<k>``, anchored at ``anchor_<k>``); returns the factor
-    each bone's tendons got (1 for ``per_tendon``, and for a bone the reference does not know)."""
+    """Set every skin tendon of ``spec`` (``skin_<k>``, anchored at ``anchor_<k>``); returns the mean
+    factor each bone's tendons got (1 for ``per_tendon``, and for a bone the reference does not know).
+
+    ``per_bone_total`` gives each tendon its share of its bone's total: the share its MJCF ``user`` value
+    holds (a footprint head's area share), or an equal share where tendons have none (contacts heads).
+    """
     bone_of = tendon_bones(spec)
     tendons = [spec.tendon(name) for name in bone_of]
     counts: dict[str, int] = {}
     for bone in bone_of.values():
         counts[bone] = counts.get(bone, 0) + 1
-    factor = {
-        bone: REFERENCE_TENDONS.get(bone, n) / n if material.normalisation == "per_bone_total" else 1.0
-        for bone, n in counts.items()
-    }
     for t in tendons:
-        f = factor[bone_of[t.name]]
+        bone = bone_of[t.name]
+        n = counts[bone]
+        share = t.userdata[0] if len(t.userdata) else 1.0 / n
+        f = REFERENCE_TENDONS.get(bone, n) * share if material.normalisation == "per_bone_total" else 1.0
         t.stiffness = [material.stiffness_n_per_m * f, 0.0, 0.0]
         t.damping = [material.damping_ns_per_m * f, 0.0, 0.0]
         t.range = [0.0, material.max_stretch_m]
-    return factor
+    if material.normalisation != "per_bone_total":
+        return dict.fromkeys(counts, 1.0)
+    return {bone: REFERENCE_TENDONS.get(bone, n) / n for bone, n in counts.items()}
 
 
 def injective_nearest(contacts: np.ndarray, vertices: np.ndarray) -> np.ndarray:
@@ -179,6 +197,162 @@ def detect_skull_contacts(
     return arr[:, 2:5], arr[:, 0].astype(np.int64)
 
 
+def _geom_mesh(model: mujoco.MjModel, data: mujoco.MjData, geom: int):
+    """Geom ``geom``'s collision surface as a closed, convex trimesh in the world frame (rest pose)."""
+    import mujoco
+    import trimesh
+
+    kind, size = model.geom_type[geom], model.geom_size[geom]
+    if kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        mesh = trimesh.creation.capsule(height=2.0 * size[1], radius=size[0], count=[24, 24])
+    elif kind == mujoco.mjtGeom.mjGEOM_BOX:
+        mesh = trimesh.creation.box(extents=2.0 * size[:3])
+    elif kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+        mesh = trimesh.creation.icosphere(subdivisions=3, radius=size[0])
+    elif kind == mujoco.mjtGeom.mjGEOM_MESH:  # MuJoCo collides a mesh's convex hull
+        mesh_id = model.geom_dataid[geom]
+        start, count = model.mesh_vertadr[mesh_id], model.mesh_vertnum[mesh_id]
+        mesh = trimesh.convex.convex_hull(model.mesh_vert[start : start + count])
+    else:
+        raise SkinningError(
+            f"skull geom {model.geom(geom).name!r} is a {mujoco.mjtGeom(kind).name}: the footprint rule "
+            "ties capsules, boxes, spheres and meshes; use one of those, or --skinning contacts"
+        )
+    pose = np.eye(4)
+    pose[:3, :3] = data.geom_xmat[geom].reshape(3, 3)
+    pose[:3, 3] = data.geom_xpos[geom]
+    return mesh.apply_transform(pose)
+
+
+def _inside_convex(mesh, points: np.ndarray) -> np.ndarray:
+    """Whether each of ``points`` lies strictly inside the convex ``mesh`` (behind all its face planes)."""
+    normals = mesh.face_normals
+    offsets = np.einsum("ij,ij->i", normals, mesh.triangles[:, 0])
+    return np.all(points @ normals.T < offsets - 1e-9, axis=1)
+
+
+def bone_surface(
+    model: mujoco.MjModel, geoms: list[int], max_edge_m: float = FOOTPRINT_EDGE_M
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The surface of the bones that ``geoms`` make up at the rest pose, cut into triangles no longer
+    than ``max_edge_m``: (centres (n, 3), areas (n,), body id of each (n,)).
+
+    A bone is the union of its body's geoms: a triangle inside another geom of the same body is inside
+    the bone, not on its surface, and is left out (capsules that overlap where they join would count it
+    twice).
+    """
+    import mujoco
+    import trimesh
+
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    centres, areas, owners = [], [], []
+    for body in sorted({int(model.geom_bodyid[g]) for g in geoms}):
+        meshes = [_geom_mesh(model, data, g) for g in sorted(geoms) if model.geom_bodyid[g] == body]
+        for k, mesh in enumerate(meshes):
+            vertices, faces = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=max_edge_m)
+            tri = trimesh.Trimesh(vertices, faces, process=False)
+            centre, area = tri.triangles_center, tri.area_faces
+            outside = np.ones(len(centre), dtype=bool)
+            for j, other in enumerate(meshes):
+                if j != k:
+                    outside &= ~_inside_convex(other, centre)
+            centres.append(centre[outside])
+            areas.append(area[outside])
+            owners.append(np.full(int(outside.sum()), body, dtype=np.int64))
+    if not centres:
+        return np.zeros((0, 3)), np.zeros(0), np.zeros(0, dtype=np.int64)
+    return np.concatenate(centres), np.concatenate(areas), np.concatenate(owners)
+
+
+def _containing_elements(points: np.ndarray, tets: TetMesh, candidates: int = 32) -> np.ndarray:
+    """For each point, the lowest-index element of ``tets`` that holds it among the ``candidates`` whose
+    centroids are nearest (all of them where none of those does), with its barycentric coordinates:
+    (element (n,), -1 outside the tissue; coordinates (n, 4))."""
+    from scipy.spatial import cKDTree
+
+    corners = tets.vertices[tets.tets]
+    centroid = corners.mean(axis=1)
+    reach = float(np.linalg.norm(corners - centroid[:, None], axis=2).max())
+    inverse = np.linalg.inv(np.transpose(corners[:, 1:] - corners[:, :1], (0, 2, 1)))
+
+    def barycentric(rows: np.ndarray, elements: np.ndarray) -> np.ndarray:  # (n, k) -> (n, k, 4)
+        local = np.einsum("nkij,nkj->nki", inverse[elements], points[rows, None, :] - corners[elements, 0])
+        return np.concatenate([1.0 - local.sum(axis=2, keepdims=True), local], axis=2)
+
+    distance, near = cKDTree(centroid).query(points, k=min(candidates, len(centroid)))
+    near = near.reshape(len(points), -1)
+    element = np.full(len(points), -1, dtype=np.int64)
+    bary = np.zeros((len(points), 4))
+    rows = np.arange(len(points))
+    found = np.zeros(len(points), dtype=bool)
+    for start in range(0, len(points), 8192):  # in blocks: (block, candidates, 4) at a time
+        block = rows[start : start + 8192]
+        full = barycentric(block, near[block])
+        holds = (full >= -1e-9).all(axis=2)
+        has = holds.any(axis=1)
+        pick = np.where(holds, near[block], np.iinfo(np.int64).max).argmin(axis=1)
+        found[block] = has
+        element[block[has]] = near[block[has], pick[has]]
+        bary[block[has]] = full[has, pick[has]]
+    # Beyond every element's reach from its centroid a point is outside the tissue; nearer, with no
+    # candidate holding it (a sliver's centroid can sit far from its corners), test every element.
+    doubtful = rows[~found & (np.reshape(distance, (len(points), -1))[:, 0] <= reach)]
+    for start in range(0, len(doubtful), 64):
+        block = doubtful[start : start + 64]
+        everyone = np.broadcast_to(np.arange(len(centroid)), (len(block), len(centroid)))
+        full = barycentric(block, everyone)
+        holds = (full >= -1e-9).all(axis=2)
+        has = holds.any(axis=1)
+        first = np.argmax(holds, axis=1)
+        element[block[has]] = first[has]
+        bary[block[has]] = full[has, first[has]]
+    return element, bary
+
+
+def footprint_ties(
+    centres: np.ndarray, areas: np.ndarray, bodies: np.ndarray, tets: TetMesh
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """The footprint rule's ties: (vertex ids (k,), bone body ids (k,), area each holds (k,), how many
+    triangles lie in the tissue), one tie per (vertex, bone) pair, sorted by (bone, vertex).
+
+    Each bone-surface triangle (``bone_surface``) whose centre lies in an element of ``tets`` is held by
+    that element's four corners, its area shared by its barycentric weights: the row-sum lumping of a
+    spring embedded at that point, which a finite element's corners carry in those proportions. A tie
+    so never reaches across the mouth (the nearest vertex of all can lie on the far side of a closed
+    lip) or beyond its element, and the tied area converges to the bone's as the mesh is refined;
+    triangles outside the tissue (facing the cavity, or outside the head) tie nothing.
+    """
+    centres = np.asarray(centres, float).reshape(-1, 3)
+    element, bary = _containing_elements(centres, tets)
+    tied = element >= 0
+    weight = np.clip(bary[tied], 0.0, None)
+    weight = weight / weight.sum(axis=1, keepdims=True)
+    vertex = tets.tets[element[tied]].ravel()  # (4n,): each triangle's four corners
+    bone = np.repeat(np.asarray(bodies)[tied], 4)
+    area = (np.asarray(areas, float)[tied, None] * weight).ravel()
+    carries = area > 0.0  # a corner of zero weight (the triangle on the opposite face) ties nothing
+    pairs, index = np.unique(np.stack([bone[carries], vertex[carries]], axis=1), axis=0, return_inverse=True)
+    held = np.bincount(index.ravel(), weights=area[carries], minlength=len(pairs))
+    return pairs[:, 1].astype(np.int64), pairs[:, 0].astype(np.int64), held, int(tied.sum())
+
+
+def footprint_shares(bodies: np.ndarray, areas: np.ndarray, neck: np.ndarray, skull_body: int) -> np.ndarray:
+    """Each tie's share of its bone's total stiffness: the area it holds over its bone's tied area; the
+    neck ties (``neck``, which hold no bone area) share ``REFERENCE_NECK_TIES`` of the skull's
+    ``REFERENCE_TENDONS`` equally, the skull's area ties the rest."""
+    bodies, areas, neck = np.asarray(bodies), np.asarray(areas, float), np.asarray(neck, bool)
+    shares = np.zeros(len(bodies))
+    neck_share = REFERENCE_NECK_TIES / REFERENCE_TENDONS["skull"] if neck.any() else 0.0
+    shares[neck] = neck_share / max(int(neck.sum()), 1)
+    for body in np.unique(bodies):
+        mine = (bodies == body) & ~neck
+        rest = 1.0 - neck_share if body == skull_body else 1.0
+        if mine.any():
+            shares[mine] = rest * areas[mine] / areas[mine].sum()
+    return shares
+
+
 def add_tendons(
     spec: mujoco.MjSpec,
     model: mujoco.MjModel,
@@ -187,11 +361,13 @@ def add_tendons(
     vertex_ids: np.ndarray,
     anchor_bodies: np.ndarray,
     material: TendonMaterial,
+    shares: np.ndarray | None = None,
 ) -> None:
     """Put a site pair at each chosen vertex and join it with a spatial tendon ``skin_<k>``.
 
     The anchor site is expressed in its skull body's frame at the rest pose, so at rest every tendon
-    has zero length: it carries no force until the skin moves relative to the bone.
+    has zero length: it carries no force until the skin moves relative to the bone. ``shares``: each
+    tendon's share of its bone's stiffness, kept as its MJCF ``user`` value (None: equal shares).
     """
     import mujoco
 
@@ -213,6 +389,8 @@ def add_tendons(
             group=4,
         )
         tendon.rgba = [0.2, 0.5, 1.0, 1.0]
+        if shares is not None:
+            tendon.userdata = [float(shares[k])]
         tendon.wrap_site(f"anchor_{k}")
         tendon.wrap_site(f"skin_{k}")
     set_tendon_material(spec, material)
