@@ -326,9 +326,9 @@ def _ties(head) -> tuple[list[tuple[str, str]], np.ndarray]:
 def test_reskin_by_contacts_gives_a_builds_own_ties_again(coarse_build, procedural_surface):
     """Reskinning keeps the mesh and only makes the ties again: by the rule the head was built with, the
     same ties (vertex, bone, anchor) come back, so a comparison of rules on one build is the rules'."""
-    from mjxbite.head.reskin import reskin
+    from mjxbite.head.reskin import reskin_head
 
-    again = reskin(coarse_build, "contacts", surface=procedural_surface.mesh)
+    again = reskin_head(coarse_build, "contacts", surface=procedural_surface.mesh)
     (pairs, anchors), (built_pairs, built_anchors) = _ties(again), _ties(coarse_build)
     assert pairs == built_pairs
     np.testing.assert_allclose(anchors, built_anchors, atol=1e-6)  # MJCF's 6 significant digits
@@ -361,11 +361,11 @@ def test_footprint_ties_the_same_bone_area_on_any_build_and_keeps_the_jaws_grip_
     chin. The footprint ties the bone's own surface: the same area on two fTetWild builds of one surface
     (which differ inside), each bone's total kept, and the jaw's grip where the bone is."""
     from mjxbite.head.build import build_head
-    from mjxbite.head.reskin import reskin
+    from mjxbite.head.reskin import reskin_head
     from mjxbite.head.skinning import REFERENCE_TENDONS
 
     second = build_head(procedural_surface, HeadOptions(vertices=150))
-    footprints = [reskin(head, "footprint") for head in (coarse_build, second)]
+    footprints = [reskin_head(head, "footprint") for head in (coarse_build, second)]
     areas = [fp.info["footprint_area_m2"] for fp in footprints]
     for bone in ("skull", "mandible"):
         assert areas[0][bone] == pytest.approx(areas[1][bone], rel=0.005), bone
@@ -377,14 +377,14 @@ def test_footprint_ties_the_same_bone_area_on_any_build_and_keeps_the_jaws_grip_
         assert fp.info["skinning"] == "footprint" and fp.info["reskinned_from"] == "contacts"
     shipped = default_head()
     assert _stiffness_by_bone(shipped)[1]["mandible_near_lips"] > 0.05
-    assert _stiffness_by_bone(reskin(shipped, "footprint"))[1]["mandible_near_lips"] < 0.02
+    assert _stiffness_by_bone(reskin_head(shipped, "footprint"))[1]["mandible_near_lips"] < 0.02
 
 
 def test_setting_the_tendon_material_again_keeps_the_footprints_shares(coarse_build):
-    from mjxbite.head.reskin import reskin
+    from mjxbite.head.reskin import reskin_head
     from mjxbite.head.skinning import REFERENCE_TENDONS, TendonMaterial, set_tendon_material
 
-    spec = reskin(coarse_build, "footprint").spec()
+    spec = reskin_head(coarse_build, "footprint").spec()
     before = spec.compile().tendon_stiffness.copy()
     assert before.max() > 5 * before.min()  # the shares differ by area, not one per tie
     set_tendon_material(spec, TendonMaterial(stiffness_n_per_m=1000.0, damping_ns_per_m=4.0))

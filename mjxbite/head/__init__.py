@@ -38,10 +38,12 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
         "lip_gap_m",
     ),
     "refine": ("refine_mouth", "refined_head"),
+    "reskin": ("reskin_folder", "reskin_head", "reskinned_head"),
     "skinning": (
         "SkinningError",
         "TendonMaterial",
         "detect_skull_contacts",
+        "footprint_ties",
         "injective_nearest",
         "proximity_order",
     ),

@@ -34,10 +34,10 @@ from mjxbite.head.refine import tet_mesh_of
 from mjxbite.head.skinning import TendonMaterial
 from mjxbite.types import SkinningRule
 
-__all__ = ["reskin", "reskin_folder", "reskinned_head"]
+__all__ = ["reskin_folder", "reskin_head", "reskinned_head"]
 
 
-def reskin(head: BuiltHead, rule: SkinningRule, *, surface: trimesh.Trimesh | None = None) -> BuiltHead:
+def reskin_head(head: BuiltHead, rule: SkinningRule, *, surface: trimesh.Trimesh | None = None) -> BuiltHead:
     """``head`` with its skin tendons made again by ``rule`` (module docstring); ``head.json`` records
     the rule, the new counts and ``reskinned_from`` (the rule it was built with)."""
     rule = SkinningRule(rule)
@@ -84,11 +84,11 @@ def reskin_folder(folder: str | Path, rule: SkinningRule) -> BuiltHead:
         raise HeadError(
             f"{path}: not a readable STL ({exc}); remove it to use the tet mesh's boundary"
         ) from exc
-    return reskin(head, rule, surface=surface)
+    return reskin_head(head, rule, surface=surface)
 
 
 def reskinned_head(head: BuiltHead, rule: SkinningRule) -> BuiltHead:
-    """``reskin(head, rule)``, made once per head and rule and kept in mjxbite's cache (a sweep's config,
+    """``reskin_head(head, rule)``, made once per head and rule and kept in mjxbite's cache (a sweep's config,
     ``head.skinning``, names the rule; the neck is found from the tet mesh's boundary)."""
     key = hashlib.sha256(f"{__version__}|{rule}|{head.xml}".encode()).hexdigest()[:16]
-    return cached_head(f"reskinned-{key}", lambda: reskin(head, rule))
+    return cached_head(f"reskinned-{key}", lambda: reskin_head(head, rule))
