@@ -34,6 +34,7 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -51,6 +52,9 @@ from mjxbite.scene import Controls, Scene, controls_for
 from mjxbite.schema import Phase, Status
 from mjxbite.trajectory import TrajectoryBatch
 from mjxbite.types import Batch
+
+if TYPE_CHECKING:  # mujoco_warp is an optional dependency (the gpu extra), imported where it runs
+    import mujoco_warp
 
 __all__ = ["WarpEngine"]
 
@@ -74,7 +78,7 @@ def _buffer_overflows(kind):
     return mask
 
 
-def device_model(model: mujoco.MjModel, nconmax: int):
+def device_model(model: mujoco.MjModel, nconmax: int) -> mujoco_warp.Model:
     """``model`` on Warp's current device (``mujoco_warp.Model``) for worlds of ``nconmax`` contacts.
 
     A contact sensor may match every contact of its world: MuJoCo Warp's default of 64 matches a sensor
