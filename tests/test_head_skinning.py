@@ -420,3 +420,16 @@ def test_a_config_skins_its_head_again_and_the_cli_reskins_a_folder(tmp_path, ca
     assert written.info["ntendon"] == head.info["ntendon"]
     assert main(["reskin", str(out), "--out", str(out), "--skinning", "contacts"]) == 2
     assert "the head being skinned again" in capsys.readouterr().err
+
+
+def test_the_shipped_mesh_skinned_by_footprint_passes_the_head_check():
+    """Tied where the bone is, the lower lip follows the jaw through the tissue: the lips still part well
+    past the check's bound through the jaw cycle (16.8 mm on this machine, against 26.5 mm tied by
+    contacts) and the head rests under gravity within it (docs/head-model.md, "Skinning rules")."""
+    from mjxbite.head import MIN_LIP_OPENING_M, check_head
+    from mjxbite.head.reskin import reskinned_head
+
+    result = check_head(reskinned_head(default_head(), "footprint"))
+    assert result.ok, result.failures()
+    assert result.lip_gap_open_m - result.lip_gap_closed_m > 2 * MIN_LIP_OPENING_M
+    assert result.crushed_in_cycle == 0 and result.inverted_elements == 0
