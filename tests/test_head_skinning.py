@@ -250,10 +250,12 @@ def test_a_mesh_short_of_vertices_for_the_skull_contacts_is_made_again_finer(mon
     monkeypatch.setattr(build_module, "detect_skull_contacts", counted_twice_at_first)
     said: list[str] = []
     surface = procedural_head(HeadShape(grid_step_m=0.004))
-    head = build_module.build_head(surface, HeadOptions(vertices=80), progress=said.append)
+    # Target 100, not 80: from 80 the second mesh's target (~200-226) is where fTetWild 0.2.3 can run for
+    # minutes in its edge swapping on this surface (seen in CI and here, 2026-12-17); from 100 it is ~270.
+    head = build_module.build_head(surface, HeadOptions(vertices=100), progress=said.append)
     (first_vertices, first_contacts), (second_vertices, _) = calls
     assert first_contacts > first_vertices and len(calls) == 2
-    raised = int(np.ceil(1.25 * 80 * first_contacts / first_vertices))
+    raised = int(np.ceil(1.25 * 100 * first_contacts / first_vertices))
     assert f"tetrahedralising to ~{raised} vertices (fTetWild)" in said
     assert any("more contacts than the" in line for line in said)
     assert head.info["nvertex"] == second_vertices and head.info["nskull_contacts"] <= second_vertices
@@ -353,19 +355,21 @@ def _stiffness_by_bone(head) -> tuple[dict[str, float], dict[str, float]]:
     return total, {"mandible_near_lips": near_lips / total["mandible"]}
 
 
-def test_footprint_ties_the_same_bone_area_on_any_build_and_keeps_the_jaws_grip_off_the_lips(
-    coarse_build, procedural_surface
-):
+def test_footprint_ties_the_same_bone_area_on_any_mesh_of_a_surface_and_keeps_the_jaws_grip_off_the_lips():
     """The contacts rule's injective map reaches the lower lip where contacts crowd: 7% of the shipped
     head's mandible stiffness holds tissue within 30 mm of the lip centre, about 30 mm in front of the
-    chin. The footprint ties the bone's own surface: the same area on two fTetWild builds of one surface
-    (which differ inside), each bone's total kept, and the jaw's grip where the bone is."""
-    from mjxbite.head.build import build_head
+    chin. The footprint ties the bone's own surface: the same area on two meshes of one surface (the
+    shipped head, and the same head with its lips refined: other elements, other vertices), each bone's
+    total kept, and the jaw's grip where the bone is. (Builds of one decimated surface tie the same area
+    to 0.1%: docs/convergence.md, "Skinning by footprint"; fTetWild's output surface itself moves at
+    150 vertices, so two such builds can differ by several per cent.)"""
+    from mjxbite.head.refine import refine_mouth
     from mjxbite.head.reskin import reskin_head
     from mjxbite.head.skinning import REFERENCE_TENDONS
 
-    second = build_head(procedural_surface, HeadOptions(vertices=150))
-    footprints = [reskin_head(head, "footprint") for head in (coarse_build, second)]
+    shipped = default_head()
+    refined = refine_mouth(shipped, max_edge_m=0.007)
+    footprints = [reskin_head(head, "footprint") for head in (shipped, refined)]
     areas = [fp.info["footprint_area_m2"] for fp in footprints]
     for bone in ("skull", "mandible"):
         assert areas[0][bone] == pytest.approx(areas[1][bone], rel=0.005), bone
@@ -375,9 +379,8 @@ def test_footprint_ties_the_same_bone_area_on_any_build_and_keeps_the_jaws_grip_
         for bone, n in REFERENCE_TENDONS.items():
             assert total[bone] == pytest.approx(500.0 * n, rel=1e-5), bone  # MJCF: 6 digits a tendon
         assert fp.info["skinning"] == "footprint" and fp.info["reskinned_from"] == "contacts"
-    shipped = default_head()
     assert _stiffness_by_bone(shipped)[1]["mandible_near_lips"] > 0.05
-    assert _stiffness_by_bone(reskin_head(shipped, "footprint"))[1]["mandible_near_lips"] < 0.02
+    assert _stiffness_by_bone(footprints[0])[1]["mandible_near_lips"] < 0.02
 
 
 def test_setting_the_tendon_material_again_keeps_the_footprints_shares(coarse_build):
