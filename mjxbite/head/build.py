@@ -66,8 +66,8 @@ __all__ = [
     "elastic_model_of",
     "load_head",
     "neck_cut_normal",
-    "skin",
     "neck_cut_vertices",
+    "skin",
     "with_elastic_model",
     "write_head",
 ]
@@ -342,7 +342,8 @@ class Ties:
     footprint_area_m2: dict[str, float] | None
 
     def info(self, options: HeadOptions) -> dict:
-        """head.json's records of the rule: none for a contacts build that released no tie, as before."""
+        """head.json's records of the rule: none for a contacts build without ``max_tie_compression``, as
+        before."""
         info: dict = {}
         if options.max_tie_compression is not None:
             info["max_tie_compression"] = options.max_tie_compression
@@ -480,7 +481,7 @@ def build_head(
         "ntet": len(tets.tets),
         "ntendon": int(final.ntendon),
         "ntendon_mandible": ties.mandible_ties,
-        "nskull_contacts": len(contacts),
+        "nskull_contacts": ties.contacts,
         "nneck_anchors": ties.neck_ties,
         "nv": int(final.nv),
         "material": asdict(options.material),
