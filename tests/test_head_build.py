@@ -157,8 +157,9 @@ ICT_OPTIONS = HeadOptions(envelope_m=0.002, material=replace(SoftMaterial(), mas
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
+    # room for one fTetWild stall (stopped at its 120 s limit) on top of a build's ~1-2 min
     return subprocess.run(
-        [sys.executable, "-m", "mjxbite.head", *args], capture_output=True, text=True, timeout=300
+        [sys.executable, "-m", "mjxbite.head", *args], capture_output=True, text=True, timeout=600
     )
 
 
@@ -268,6 +269,10 @@ def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, head
         (["build", "--mesh", "/no/such/head.stl", "--out", "x"], "no such mesh file"),
         (["build", "--vertices", "10", "--out", "x"], "too small"),
         (["build", "--envelope-mm", "0", "--out", "x"], "--envelope-mm 0 must be positive"),
+        (
+            ["build", "--tetwild-time-limit-s", "0", "--out", "x"],
+            "(--tetwild-time-limit-s) 0 must be positive",
+        ),
         (["check", "/no/such/folder"], "not a head folder"),
     ],
 )

@@ -9,6 +9,7 @@
                                  [--skull PATH --jaw PATH --skull-units m --skull-up y --skull-forward x]
                                  [--skull-scale S] [--tmj X,Y,Z] [--jaw-mesh-deg 0]
                                  [--skull-transform M11,M12,...,M44] [--attempts 3 | --no-check]
+                                 [--tetwild-time-limit-s 120]
     python -m mjxbite.head check DIR
     python -m mjxbite.head refine DIR --out DIR2 --max-edge-mm 7 [--radius-mm 30] [--depth-mm 0]
     python -m mjxbite.head reskin DIR --out DIR2 --skinning footprint|contacts
@@ -37,6 +38,8 @@ open: its mouth corners), at some cost to the lips' opening (docs/head-model.md,
 ``--elastic-model`` picks the tissue's element energy: MuJoCo 4's Stable Neo-Hookean (the default) pushes
 an element that closing the jaw crushed inside out back; ``stvk`` is MuJoCo's default, with which such an
 element can stay inverted (heads built before 2026-12-16, the shipped one among them).
+``--tetwild-time-limit-s`` bounds one fTetWild run: fTetWild stalls for many minutes on a few inputs, not
+reproducibly, and a run past the limit is stopped and counted as a failed trial.
 
 ``build`` checks the head it built as ``check`` does and rebuilds while the check fails, at most
 ``--attempts`` builds (fTetWild's mesh differs per build); the last build is written either way, and
@@ -83,6 +86,7 @@ from mjxbite.head.skullmesh import SkullMeshes
 from mjxbite.head.surface import HeadShape, load_surface, procedural_head
 from mjxbite.head.teeth import TeethSelection
 from mjxbite.head.tetra import MouthRefinement
+from mjxbite.head.tetwild import TETWILD_TIME_LIMIT_S
 from mjxbite.types import SkinningRule
 
 if TYPE_CHECKING:
@@ -171,6 +175,14 @@ def _parser() -> argparse.ArgumentParser:
         "--envelope-mm",
         type=finite_float,
         help="how far the tet surface may stray from the mesh (default: fTetWild's, ~0.4 mm); ~2 for scans",
+    )
+    b.add_argument(
+        "--tetwild-time-limit-s",
+        type=finite_float,
+        default=TETWILD_TIME_LIMIT_S,
+        metavar="S",
+        help="how long one fTetWild run may take before it is stopped and the next trial meshes a slightly "
+        "different decimation (fTetWild stalls on a few inputs); raise it for a large mesh on a slow machine",
     )
     b.add_argument(
         "--max-tie-compression",
@@ -339,6 +351,7 @@ def _build(args: argparse.Namespace) -> int:
         max_tie_compression=args.max_tie_compression,
         elastic_model=args.elastic_model,
         skinning=args.skinning,
+        tetwild_time_limit_s=args.tetwild_time_limit_s,
         mouth=None
         if args.mouth_vertices is None
         else MouthRefinement(surface_vertices=args.mouth_vertices, radius_m=args.mouth_radius_mm / 1000.0),

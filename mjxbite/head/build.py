@@ -44,6 +44,7 @@ from mjxbite.head.skullmesh import SkullMeshes, fit_skull_meshes
 from mjxbite.head.surface import HeadSurface, procedural_head
 from mjxbite.head.teeth import teeth_geoms
 from mjxbite.head.tetra import MouthRefinement, TetMesh, tet_quality, tetrahedralize
+from mjxbite.head.tetwild import TETWILD_TIME_LIMIT_S
 from mjxbite.resources import shipped_head_dir
 from mjxbite.types import ElasticModel, SkinningRule
 
@@ -146,8 +147,15 @@ class HeadOptions:
     elastic_model: ElasticModel = ElasticModel.STABLE_NEO_HOOKEAN
     #: How the tissue is tied to the bones (``SkinningRule``): the paper's contacts, or the bone footprint.
     skinning: SkinningRule = SkinningRule.CONTACTS
+    #: How long one fTetWild run may take (``mjxbite.head.tetwild``). It bounds the build, not the head,
+    #: so it is left out of equality and of the cache key.
+    tetwild_time_limit_s: float = field(default=TETWILD_TIME_LIMIT_S, compare=False, repr=False)
 
     def __post_init__(self) -> None:
+        if not self.tetwild_time_limit_s > 0:
+            raise HeadError(
+                f"tetwild_time_limit_s (--tetwild-time-limit-s) {self.tetwild_time_limit_s:g} must be positive"
+            )
         for name, kind in (("elastic_model", ElasticModel), ("skinning", SkinningRule)):
             try:
                 object.__setattr__(self, name, kind(getattr(self, name)))
@@ -314,7 +322,12 @@ def _mesh_and_skull_contacts(
     for attempt in range(MAX_REMESH + 1):
         say(f"tetrahedralising to ~{target} vertices (fTetWild)")
         tets = tetrahedralize(
-            surface.mesh, target, envelope_m=options.envelope_m, mouth=options.mouth, progress=say
+            surface.mesh,
+            target,
+            envelope_m=options.envelope_m,
+            mouth=options.mouth,
+            time_limit_s=options.tetwild_time_limit_s,
+            progress=say,
         )
         spec = mujoco.MjSpec.from_string(_flexcomp_xml(tets, options.material))
         set_vertex_masses(spec, FLEX_NAME, options.material.mass_kg, options.material.mass_distribution)

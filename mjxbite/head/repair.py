@@ -20,6 +20,8 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import trimesh
 
+from mjxbite.head.tetwild import tetwild
+
 __all__ = [
     "ClosureMethod",
     "SurfaceRepairs",
@@ -308,10 +310,10 @@ def remesh_closed(mesh: trimesh.Trimesh, step_m: float = REMESH_STEP_M) -> trime
     fTetWild (envelope :data:`REMESH_EPSILON` of the diagonal) fills what the (open,
     non-manifold, self-intersecting) input winds around; its tetrahedra's boundary is voxelised on a
     ``step_m`` grid by ray parity and turned back into a surface by marching cubes; the largest part
-    is kept. ValueError where fTetWild finds no inside.
+    is kept. ValueError where fTetWild finds no inside; TimeoutError or RuntimeError where it stalls
+    or fails (:func:`mjxbite.head.tetwild.tetwild`).
     """
     import fast_simplification
-    import pytetwild
     from scipy.ndimage import gaussian_filter
     from skimage.measure import marching_cubes
 
@@ -320,18 +322,16 @@ def remesh_closed(mesh: trimesh.Trimesh, step_m: float = REMESH_STEP_M) -> trime
         verts, faces = fast_simplification.simplify(
             verts, faces, target_reduction=1.0 - REMESH_INPUT_FACES / len(faces)
         )
-    tv, tt = pytetwild.tetrahedralize(
-        np.asarray(verts, np.float64),
-        np.asarray(faces, np.int32),
+    tv, tt = tetwild(
+        verts,
+        faces,
         edge_length_abs=4.0 * step_m,
         epsilon=REMESH_EPSILON,
         optimize=False,
         num_threads=1,
     )
-    tt = np.asarray(tt, np.int64)
     if len(tt) == 0:
         raise ValueError("fTetWild's winding number found no inside")
-    tv = np.asarray(tv, np.float64)
     # each tetrahedron's faces; those two tetrahedra share cancel, the rest is the closed boundary
     tet_faces = tt[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3)
     _, inverse, counts = np.unique(

@@ -437,10 +437,10 @@ def _repair(
         print(f"{path}: {trouble}; closing it by fTetWild's winding number instead", flush=True)
         try:
             mesh = remesh_closed(mesh)
-        except ValueError as exc:
+        except (ValueError, TimeoutError, RuntimeError) as exc:
             raise SurfaceError(
-                f"{path}: the surface cannot be closed ({trouble}) and fTetWild's winding number found no "
-                f"inside ({exc}); repair it first (e.g. MeshLab: Select non-manifold edges, delete, "
+                f"{path}: the surface cannot be closed ({trouble}) and fTetWild's winding number did not "
+                f"close it ({exc}); repair it first (e.g. MeshLab: Select non-manifold edges, delete, "
                 "then close holes)"
             ) from None
         repairs = replace(repairs, closed_by=ClosureMethod.FTETWILD_WINDING_NUMBER, notes=(trouble,))

@@ -12,6 +12,7 @@ seconds. A ~2 mm envelope (``envelope_m``) meshed the ICT scan ~50x faster with 
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -19,6 +20,7 @@ import numpy as np
 import trimesh
 
 from mjxbite.errors import Error
+from mjxbite.head.tetwild import TETWILD_TIME_LIMIT_S, tetwild
 
 __all__ = [
     "MIN_VERTICES",
@@ -188,30 +190,38 @@ def _graded(
 
 
 def _tetwild(
-    surface: trimesh.Trimesh, n_surface: int, envelope_m: float | None, mouth: MouthRefinement | None = None
+    surface: trimesh.Trimesh,
+    n_surface: int,
+    envelope_m: float | None,
+    mouth: MouthRefinement | None = None,
+    time_limit_s: float = TETWILD_TIME_LIMIT_S,
 ) -> TetMesh:
-    import pytetwild
-
     verts, faces = _decimate(surface, n_surface) if mouth is None else _graded(surface, n_surface, mouth)
     envelope = {} if envelope_m is None else {"epsilon": envelope_m / float(np.linalg.norm(np.ptp(verts, 0)))}
     # One thread: fewer run-to-run differences, though fTetWild is not deterministic even so (the same
     # input gave 349/359/365 vertices), which is why the default head is shipped built.
-    tv, tt = pytetwild.tetrahedralize(
+    tv, tt = tetwild(
         verts,
-        np.asarray(faces, np.int32),
+        faces,
+        time_limit_s=time_limit_s,
         edge_length_fac=0.15,
         optimize=True,
         coarsen=True,
         num_threads=1,
         **envelope,
     )
-    tt = np.asarray(tt, np.int64)
     if len(tt) == 0:
         raise TetError(f"fTetWild produced no tetrahedra from a {len(verts)}-vertex surface")
     used, tt = np.unique(tt, return_inverse=True)
     tt = tt.reshape(-1, 4)
-    tv = np.asarray(tv, np.float64)[used]
+    tv = tv[used]
     return TetMesh(tv, positively_oriented(tv, tt))  # fTetWild's come out negative
+
+
+def _nudged(n_surface: int, n_max: int) -> int:
+    """The next trial's size where this one failed or had the right size but bad elements: a slightly
+    different decimation gives a different mesh."""
+    return n_surface + 1 if n_surface < n_max else n_surface - 1
 
 
 def tetrahedralize(
@@ -222,12 +232,15 @@ def tetrahedralize(
     max_trials: int = 10,
     envelope_m: float | None = None,
     mouth: MouthRefinement | None = None,
+    time_limit_s: float = TETWILD_TIME_LIMIT_S,
     progress: Callable[[str], None] | None = None,
 ) -> TetMesh:
     """Tetrahedralise a watertight surface to about ``target_vertices`` vertices and check its quality.
 
     ``envelope_m``: how far the tet mesh's surface may stray from the input (None: fTetWild's default).
     ``mouth``: grade the mesh, fine around the mouth (the coarse rest is what the target adjusts).
+    ``time_limit_s``: one fTetWild run's limit; a run past it (fTetWild stalls on a few inputs, not
+    reproducibly) or that fails counts as a trial, and the next trial meshes a decimation one vertex larger.
     """
     if envelope_m is not None and not envelope_m > 0:
         raise TetError(f"envelope {envelope_m:g} m must be positive")
@@ -244,11 +257,22 @@ def tetrahedralize(
     best_count: TetMesh | None = None  # closest count regardless of quality, for the error message
     problem: str | None = None
     for trial in range(max_trials):
-        mesh = _tetwild(surface, n_surface, envelope_m, mouth)
+        started = time.perf_counter()
+        try:
+            mesh = _tetwild(surface, n_surface, envelope_m, mouth, time_limit_s)
+        except (TimeoutError, RuntimeError) as exc:
+            problem = str(exc)
+            if progress:
+                progress(f"trial {trial + 1}: {n_surface} surface vertices -> {problem}")
+            n_surface = _nudged(n_surface, len(surface.vertices))
+            continue
         trouble = quality_problem(tet_quality(mesh))
         if progress:
             note = f" (rejected: {trouble})" if trouble else ""
-            progress(f"trial {trial + 1}: {n_surface} surface vertices -> {mesh.nvert} tet vertices{note}")
+            progress(
+                f"trial {trial + 1}: {n_surface} surface vertices -> {mesh.nvert} tet vertices in "
+                f"{time.perf_counter() - started:.1f} s{note}"
+            )
         if best_count is None or abs(mesh.nvert - target_vertices) < abs(best_count.nvert - target_vertices):
             best_count = mesh
         if trouble:
@@ -258,8 +282,7 @@ def tetrahedralize(
         if abs(mesh.nvert - target_vertices) <= tolerance * target_vertices:
             if not trouble:
                 break
-            # Right size but bad elements: a slightly different decimation gives a different mesh.
-            n_surface = min(len(surface.vertices), n_surface + 1)
+            n_surface = _nudged(n_surface, len(surface.vertices))
             continue
         if mesh.nvert > target_vertices:
             hi = n_surface
@@ -268,9 +291,11 @@ def tetrahedralize(
         if hi - lo <= 1:
             break
         n_surface = (lo + hi) // 2
-    assert best_count is not None
-    if best is None:
-        raise TetError(f"every fTetWild trial had bad elements ({problem}); try another --vertices")
+    if best is None or best_count is None:
+        raise TetError(
+            f"no fTetWild trial gave usable elements (last: {problem}); try another --vertices (or a longer "
+            "time_limit_s where fTetWild ran past it)"
+        )
     if best.nvert < 0.5 * target_vertices and n_surface >= len(surface.vertices) - 1:
         raise TetError(
             f"vertex target {target_vertices} is more than this surface gives: its finest mesh had "
