@@ -265,51 +265,6 @@ def bone_surface(
     return np.concatenate(centres), np.concatenate(areas), np.concatenate(owners)
 
 
-def _containing_elements(points: np.ndarray, tets: TetMesh, candidates: int = 32) -> np.ndarray:
-    """For each point, the lowest-index element of ``tets`` that holds it among the ``candidates`` whose
-    centroids are nearest (all of them where none of those does), with its barycentric coordinates:
-    (element (n,), -1 outside the tissue; coordinates (n, 4))."""
-    from scipy.spatial import cKDTree
-
-    corners = tets.vertices[tets.tets]
-    centroid = corners.mean(axis=1)
-    reach = float(np.linalg.norm(corners - centroid[:, None], axis=2).max())
-    inverse = np.linalg.inv(np.transpose(corners[:, 1:] - corners[:, :1], (0, 2, 1)))
-
-    def barycentric(rows: np.ndarray, elements: np.ndarray) -> np.ndarray:  # (n, k) -> (n, k, 4)
-        local = np.einsum("nkij,nkj->nki", inverse[elements], points[rows, None, :] - corners[elements, 0])
-        return np.concatenate([1.0 - local.sum(axis=2, keepdims=True), local], axis=2)
-
-    distance, near = cKDTree(centroid).query(points, k=min(candidates, len(centroid)))
-    near = near.reshape(len(points), -1)
-    element = np.full(len(points), -1, dtype=np.int64)
-    bary = np.zeros((len(points), 4))
-    rows = np.arange(len(points))
-    found = np.zeros(len(points), dtype=bool)
-    for start in range(0, len(points), 8192):  # in blocks: (block, candidates, 4) at a time
-        block = rows[start : start + 8192]
-        full = barycentric(block, near[block])
-        holds = (full >= -1e-9).all(axis=2)
-        has = holds.any(axis=1)
-        pick = np.where(holds, near[block], np.iinfo(np.int64).max).argmin(axis=1)
-        found[block] = has
-        element[block[has]] = near[block[has], pick[has]]
-        bary[block[has]] = full[has, pick[has]]
-    # Beyond every element's reach from its centroid a point is outside the tissue; nearer, with no
-    # candidate holding it (a sliver's centroid can sit far from its corners), test every element.
-    doubtful = rows[~found & (np.reshape(distance, (len(points), -1))[:, 0] <= reach)]
-    for start in range(0, len(doubtful), 64):
-        block = doubtful[start : start + 64]
-        everyone = np.broadcast_to(np.arange(len(centroid)), (len(block), len(centroid)))
-        full = barycentric(block, everyone)
-        holds = (full >= -1e-9).all(axis=2)
-        has = holds.any(axis=1)
-        first = np.argmax(holds, axis=1)
-        element[block[has]] = first[has]
-        bary[block[has]] = full[has, first[has]]
-    return element, bary
-
-
 def footprint_ties(
     centres: np.ndarray, areas: np.ndarray, bodies: np.ndarray, tets: TetMesh
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
@@ -324,7 +279,7 @@ def footprint_ties(
     triangles outside the tissue (facing the cavity, or outside the head) tie nothing.
     """
     centres = np.asarray(centres, float).reshape(-1, 3)
-    element, bary = _containing_elements(centres, tets)
+    element, bary = tets.locate(centres)
     tied = element >= 0
     weight = np.clip(bary[tied], 0.0, None)
     weight = weight / weight.sum(axis=1, keepdims=True)
