@@ -3,7 +3,8 @@ a failure is named, and a build goes on past a stalled trial."""
 
 from __future__ import annotations
 
-import multiprocessing
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +14,20 @@ from mjxbite.head.tetra import TetError, tetrahedralize
 from mjxbite.head.tetwild import tetwild
 
 COARSE = {"edge_length_fac": 0.15, "optimize": False, "coarsen": True, "num_threads": 1}
+
+
+def tetwild_children() -> list[int]:
+    """This process's fTetWild children still alive (Linux: /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmdline = (stat.parent / "cmdline").read_bytes()
+        except OSError:  # gone while we looked
+            continue
+        if int(fields[1]) == os.getpid() and b"mjxbite.head.tetwild" in cmdline and fields[0] != "Z":
+            found.append(int(stat.parent.name))
+    return found
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +40,7 @@ def test_a_run_within_its_limit_returns_a_tet_mesh(small_surface):
     assert verts.dtype == np.float64 and verts.shape[1] == 3
     assert tets.dtype == np.int64 and tets.shape[1] == 4 and len(tets) > 100
     assert tets.min() >= 0 and tets.max() < len(verts)
-    assert not multiprocessing.active_children()
+    assert not tetwild_children()
 
 
 def test_a_run_past_its_limit_is_stopped_and_leaves_no_process(small_surface):
@@ -33,11 +48,13 @@ def test_a_run_past_its_limit_is_stopped_and_leaves_no_process(small_surface):
         TimeoutError, match=r"fTetWild ran past 0\.01 s on a \d+-vertex surface and was stopped"
     ):
         tetwild(*small_surface, time_limit_s=0.01, **COARSE)
-    assert not multiprocessing.active_children()
+    assert not tetwild_children()
 
 
 def test_a_failure_in_the_child_is_named(small_surface):
-    with pytest.raises(RuntimeError, match="fTetWild failed on a .*TypeError.*no_such_option"):
+    with pytest.raises(
+        RuntimeError, match=r"fTetWild failed on a .*\(exit code 1\): TypeError.*no_such_option"
+    ):
         tetwild(*small_surface, no_such_option=1)
 
 

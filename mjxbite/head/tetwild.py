@@ -1,16 +1,22 @@
 """fTetWild (pytetwild) in a child process, stopped after a time limit.
 
-fTetWild 0.2.3 finishes most inputs in seconds but runs on for many minutes on a few (a 180-vertex
-decimation of the procedural head on a 4 mm grid was still swapping edges after 150 s, where its
-neighbours took seconds). A call in this process cannot be interrupted, so each run goes to a child
-that is killed at the limit; the caller then tries a nearby input. The child imports numpy and
-pytetwild only (mjxbite's packages load lazily), so a run costs ~0.5 s more than in process.
+fTetWild 0.2.3 finishes most inputs in seconds but runs on for many minutes on a few, not reproducibly
+(in CI a build's run went past 900 s, and a default rebuild past 300 s, where the same inputs take
+seconds here). A call in this process cannot be interrupted, so each run goes to a child that is killed
+at the limit; the caller then tries a nearby input. The child is ``python -m mjxbite.head.tetwild``,
+which imports numpy and pytetwild only (a multiprocessing child would import the parent's main module
+again: ~3 s a run under ``python -m mjxbite.head``, against ~0.5 s this way); the arrays travel as
+``.npz`` over its stdin and stdout.
 """
 
 from __future__ import annotations
 
-import multiprocessing
-from multiprocessing.connection import Connection
+import io
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -22,52 +28,64 @@ __all__ = ["TETWILD_TIME_LIMIT_S", "tetwild"]
 TETWILD_TIME_LIMIT_S = 120.0
 
 
-def _child(conn: Connection, verts: np.ndarray, faces: np.ndarray, options: dict[str, Any]) -> None:
-    import pytetwild
-
-    try:
-        tv, tt = pytetwild.tetrahedralize(verts, faces, **options)
-        conn.send(("ok", np.asarray(tv, np.float64), np.asarray(tt, np.int64)))
-    except Exception as exc:  # noqa: BLE001 -- sent to the parent, which raises it with its context
-        conn.send(("error", f"{type(exc).__name__}: {exc}", None))
-    finally:
-        conn.close()
-
-
 def tetwild(
     verts: np.ndarray, faces: np.ndarray, *, time_limit_s: float = TETWILD_TIME_LIMIT_S, **options: Any
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``pytetwild.tetrahedralize(verts, faces, **options)`` -> (vertices, tetrahedra), run in a child
-    process. TimeoutError when it runs past ``time_limit_s``; RuntimeError when fTetWild fails or the
-    child dies (fTetWild aborts the process on some inputs)."""
-    # spawn, not fork: the parent may hold MuJoCo's or JAX's threads, which a forked child inherits locked
-    context = multiprocessing.get_context("spawn")
-    receive, send = context.Pipe(duplex=False)
-    child = context.Process(
-        target=_child,
-        args=(send, np.asarray(verts, np.float64), np.asarray(faces, np.int32), options),
-        daemon=True,
+    """``pytetwild.tetrahedralize(verts, faces, **options)`` -> (vertices (n, 3) float64, tetrahedra
+    (m, 4) int64), run in a child process. TimeoutError when it runs past ``time_limit_s`` (the child is
+    killed); RuntimeError when fTetWild fails or its process dies. ``options`` must be JSON values."""
+    sent = io.BytesIO()
+    np.savez(
+        sent,
+        verts=np.asarray(verts, np.float64),
+        faces=np.asarray(faces, np.int32),
+        options=json.dumps(options),
     )
-    child.start()
-    send.close()
+    # the child must find this mjxbite, installed or not
+    package_root = str(Path(__file__).resolve().parents[2])
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join(filter(None, [package_root, os.environ.get("PYTHONPATH")])),
+    }
+    child = subprocess.Popen(
+        [sys.executable, "-m", __name__],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=env,
+    )
     try:
-        if not receive.poll(time_limit_s):
-            raise TimeoutError(
-                f"fTetWild ran past {time_limit_s:g} s on a {len(verts)}-vertex surface and was stopped"
-            )
-        try:
-            status, first, second = receive.recv()
-        except EOFError:
-            child.join(5)
-            raise RuntimeError(
-                f"fTetWild's process died (exit code {child.exitcode}) on a {len(verts)}-vertex surface"
-            ) from None
-        child.join(10)
-    finally:
-        if child.is_alive():
-            child.kill()
-        child.join()
-        receive.close()
-    if status != "ok":
-        raise RuntimeError(f"fTetWild failed on a {len(verts)}-vertex surface: {first}")
-    return first, second
+        out, err = child.communicate(sent.getvalue(), timeout=time_limit_s)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        child.communicate()
+        raise TimeoutError(
+            f"fTetWild ran past {time_limit_s:g} s on a {len(verts)}-vertex surface and was stopped"
+        ) from None
+    if child.returncode != 0:
+        last = err.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
+        raise RuntimeError(
+            f"fTetWild failed on a {len(verts)}-vertex surface (exit code {child.returncode}): {last[0]}"
+        )
+    with np.load(io.BytesIO(out)) as result:
+        return result["verts"], result["tets"]
+
+
+def _serve() -> None:
+    """The child's side: the arrays and options from stdin, the mesh to stdout; fTetWild's own output to
+    stderr, so that it cannot mix into the arrays."""
+    import pytetwild
+
+    with np.load(io.BytesIO(sys.stdin.buffer.read())) as received:
+        verts, faces, options = received["verts"], received["faces"], json.loads(str(received["options"]))
+    result = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)
+    tv, tt = pytetwild.tetrahedralize(verts, faces, **options)
+    reply = io.BytesIO()
+    np.savez(reply, verts=np.asarray(tv, np.float64), tets=np.asarray(tt, np.int64))
+    result.write(reply.getvalue())
+    result.close()
+
+
+if __name__ == "__main__":
+    _serve()
