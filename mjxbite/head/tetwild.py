@@ -47,27 +47,24 @@ def tetwild(
         **os.environ,
         "PYTHONPATH": os.pathsep.join(filter(None, [package_root, os.environ.get("PYTHONPATH")])),
     }
-    child = subprocess.Popen(
-        [sys.executable, "-m", __name__],
-        stdin=subprocess.PIPE,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        env=env,
-    )
-    try:
-        out, err = child.communicate(sent.getvalue(), timeout=time_limit_s)
+    try:  # subprocess.run kills the child at the timeout
+        child = subprocess.run(
+            [sys.executable, "-m", __name__],
+            input=sent.getvalue(),
+            capture_output=True,
+            timeout=time_limit_s,
+            env=env,
+        )
     except subprocess.TimeoutExpired:
-        child.kill()
-        child.communicate()
         raise TimeoutError(
             f"fTetWild ran past {time_limit_s:g} s on a {len(verts)}-vertex surface and was stopped"
         ) from None
     if child.returncode != 0:
-        last = err.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
+        last = child.stderr.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
         raise RuntimeError(
             f"fTetWild failed on a {len(verts)}-vertex surface (exit code {child.returncode}): {last[0]}"
         )
-    with np.load(io.BytesIO(out)) as result:
+    with np.load(io.BytesIO(child.stdout)) as result:
         return result["verts"], result["tets"]
 
 
