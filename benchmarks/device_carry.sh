@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Build the carry of a device session (benchmarks/device_session.sh) on this machine, from the package
 # registry, into .wcall1/ (call 1), .wcall2/ and .wcache/ (call 2); all git-ignored. A fresh checkout
-# has none of them, and each call may carry 64 MiB with the tree (~5 MiB):
+# has none of them, and each call may carry 64 MiB with the tree:
 #
 #   bash benchmarks/device_carry.sh [HEAD_DIR ...]     # ~20-40 min on 2 cores, most of it the kernels
 #
-# - warp-lang's warp.so (299 MB) is xz-compressed (78 MB) and split at 40 MB: part00 travels with the
-#   rest of warp (its tests and examples left out) in call 1, part01 in call 2;
+# - warp-lang's warp.so (299 MB) is xz-compressed (78 MB) and cut at 36 MB: part00 travels with the
+#   rest of warp (its tests and examples left out) in call 1, part01 (42 MB) in call 2, so that each
+#   call leaves ~3 MB for the tree to grow (~7 MB with the shipped heads);
 # - mujoco, mujoco-core, mujoco-mjx (a folder inside mujoco/), mujoco-warp and trimesh for Python 3.12,
 #   unpacked from their wheels without their tests, test data and docs: site.tar.xz, 6 MB;
 # - the head folders named (head.xml and head.json only) as heads.tar.xz, unpacked into /tmp/heads;
@@ -26,8 +27,8 @@ unzip_to "$WORK"/whl/warp_lang-*.whl "$WORK/warp"
 for wheel in "$WORK"/whl/{mujoco-,mujoco_core,mujoco_mjx,mujoco_warp,trimesh}*.whl; do unzip_to "$wheel" "$WORK/site"; done
 so="$WORK/warp/warp/bin/warp.so"
 sha256sum "$so" | cut -c1-64 > .wcall1/warp.so.sha256
-xz -9e -T2 -c "$so" | split -b 40000000 -d - "$WORK/warpso.part"
-mv "$WORK/warpso.part00" .wcall1/ && mv "$WORK"/warpso.part0[1-9] .wcall2/
+xz -9e -T2 -c "$so" > "$WORK/warpso.xz"
+head -c 36000000 "$WORK/warpso.xz" > .wcall1/warpso.part00 && tail -c +36000001 "$WORK/warpso.xz" > .wcall2/warpso.part01
 tar -C "$WORK/warp" --exclude=warp/bin/warp.so --exclude=warp/tests --exclude=warp/examples -cf - warp \
   warp_lang-1.19.0.dist-info | xz -9 -T2 > .wcall1/warprest.tar.xz
 (cd "$WORK/site" && tar --exclude=mujoco/mjx/test_data --exclude=mujoco_warp/test_data --exclude=mujoco/doc \

@@ -654,17 +654,21 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
     from mjxbite.head.material import with_material
     from mjxbite.head.refine import refined_head
     from mjxbite.head.reskin import reskinned_head
+    from mjxbite.head.shipped import shipped_head
     from mjxbite.head.skinning import TendonMaterial
 
     hc = cfg.head
-    if hc.source == "default":
-        head = default_head(HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement()))
+    options = HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement())
+    # A procedural build keeps the paper's contacts rule unless the config ties it again.
+    rule = SkinningRule.CONTACTS if hc.skinning == "built" else SkinningRule(hc.skinning)
+    if hc.source == "default" and (shipped := shipped_head(options, rule, hc.lip_max_edge_mm)) is not None:
+        head = shipped
     else:
-        head = load_head(hc.source)
-    if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
-        head = reskinned_head(head, SkinningRule(hc.skinning))
-    if hc.lip_max_edge_mm > 0:
-        head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0)
+        head = default_head(options) if hc.source == "default" else load_head(hc.source)
+        if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
+            head = reskinned_head(head, SkinningRule(hc.skinning))
+        if hc.lip_max_edge_mm > 0:
+            head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0)
     if hc.elastic_model != "built":
         head = with_elastic_model(head, ElasticModel(hc.elastic_model))
     young, poisson = hc.effective_material()

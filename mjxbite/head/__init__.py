@@ -39,6 +39,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
     ),
     "refine": ("refine_mouth", "refined_head"),
     "reskin": ("reskin_folder", "reskin_head", "reskinned_head"),
+    "shipped": ("SHIPPED_HEADS", "ShippedHead", "shipped_head"),
     "skinning": (
         "SkinningError",
         "TendonMaterial",

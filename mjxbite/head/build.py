@@ -581,14 +581,17 @@ def default_head(
 ) -> BuiltHead:
     """The procedural default head.
 
-    With default options this is the shipped, committed head (``assets/heads/default``), identical
-    on every machine; it was built before new builds took the Stable Neo-Hookean energy and is StVK
-    (its mouth corners crush no element in the jaw cycle). Other options build the procedural head once
-    per option set and cache it under ``~/.cache/mjxbite`` (or ``$MJXBITE_CACHE``).
+    With default options this is the shipped, committed head (``assets/heads/default``, the registry of
+    ``mjxbite.head.shipped``), identical on every machine; it was built before new builds took the Stable
+    Neo-Hookean energy and is StVK (its mouth corners crush no element in the jaw cycle). Other options
+    build the procedural head once per option set and cache it under ``~/.cache/mjxbite`` (or
+    ``$MJXBITE_CACHE``).
     """
+    from mjxbite.head.shipped import shipped_head  # it names HeadOptions: imported here, not at the top
+
     options = options or HeadOptions()
-    if options == HeadOptions() and (SHIPPED_DEFAULT_DIR / "head.json").is_file():
-        return load_head(SHIPPED_DEFAULT_DIR)
+    if (shipped := shipped_head(options)) is not None:
+        return shipped
     meshes = options.skull_meshes.sha256() if options.skull_meshes else ""  # edited files: a new key
     key = hashlib.sha256(f"{__version__}|{mujoco.__version__}|{options!r}{meshes}".encode()).hexdigest()[:16]
     return cached_head(f"default-{key}", lambda: build_head(procedural_head(), options, progress=progress))
