@@ -17,7 +17,8 @@
 #   CONV_GPU="HEAD ..." CONV_CPU="HEAD ..." bash benchmarks/device_session.sh conv
 #                     # docs/convergence.md: sweeps/convergence.toml per head on MuJoCo Warp (one head after
 #                     # another) and, side by side, on C MuJoCo over the machine's cores; timesteps in
-#                     # CONV_GPU_DT / CONV_CPU_DT (default 5e-4), one override for both in CONV_SET;
+#                     # CONV_GPU_DT / CONV_CPU_DT (default 5e-4), overrides for both in CONV_SET
+#                     # ("KEY=VALUE[+KEY=VALUE]", e.g. scene.iterations=200+head.elastic_model=\"stvk\");
 #                     # CSVs and a log tarball come back
 #   CONV_GPU="HEAD ..." CONV_PAR=4 bash benchmarks/device_session.sh conv-par   # the heads in 4 processes at once
 #
@@ -33,6 +34,9 @@ PACK=${PACK:-}
 [ -n "$PACK" ] && OUT=/tmp/results/$(basename "$PACK" .tgz)
 mkdir -p "$OUT"
 export PYTHONPATH=/tmp/site:$PWD
+
+# "KEY=VALUE[+KEY=VALUE]" -> the array sets=(--set KEY=VALUE ...)
+sets_of() { sets=(); local kvs kv; IFS=+ read -ra kvs <<< "$1"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done; }
 
 for step in "$@"; do
   case "$step" in
@@ -112,7 +116,7 @@ for step in "$@"; do
         engines=warp; [[ " ${PANEL_CPU_TAGS:-} " == *" $tag "* ]] && engines="warp cpu"
         for engine in $engines; do
           name=$tag; [ "$engine" = cpu ] && name=cpu_$tag
-          sets=(); IFS=+ read -ra kvs <<< "${var#*:}"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done
+          sets_of "${var#*:}"
           /usr/bin/time -f "$name wall %e s" python3 -m mjxbite.sweep sweeps/panel.toml --engine $engine --strict-engine \
             "${sets[@]}" --set run.workers="${PANEL_CPU_WORKERS:-8}" --out "/tmp/panel_$name.h5" --force \
             --no-progress --no-report > "$OUT/panel_$name.log" 2>&1 &
@@ -146,8 +150,8 @@ for step in "$@"; do
       done ;;
     conv)
       tag=${CONV_TAG:-conv}
-      # CONV_SET: one config override for every run of the step (e.g. scene.spoon=\"soup\")
-      sets=(); [ -n "${CONV_SET:-}" ] && sets=(--set "$CONV_SET")
+      # CONV_SET: config overrides for every run of the step (e.g. scene.spoon=\"soup\")
+      sets_of "${CONV_SET:-}"
       if [ -n "${CONV_GPU:-}" ]; then
         timeout "${CONV_LIMIT_S:-540}" python3 benchmarks/convergence.py run --engine warp --timesteps "${CONV_GPU_DT:-5e-4}" \
           "${sets[@]}" --out "$OUT/${tag}_warp.csv" --log-dir /tmp/conv_logs $CONV_GPU > "$OUT/${tag}_warp.txt" 2>&1 &
@@ -162,7 +166,7 @@ for step in "$@"; do
     conv-par)
       # conv's MuJoCo Warp half with the heads of CONV_GPU dealt round-robin to CONV_PAR processes (default
       # 4) at once on the one GPU: a twelve-world panel leaves it mostly idle; one CSV per process
-      tag=${CONV_TAG:-conv}; sets=(); [ -n "${CONV_SET:-}" ] && sets=(--set "$CONV_SET")
+      tag=${CONV_TAG:-conv}; sets_of "${CONV_SET:-}"
       heads=(${CONV_GPU:-}); par=${CONV_PAR:-4}
       for ((k = 0; k < par; k++)); do
         share=(); for ((i = k; i < ${#heads[@]}; i += par)); do share+=("${heads[i]}"); done
