@@ -147,7 +147,7 @@ def tables(args: argparse.Namespace) -> int:
     from scipy.stats import spearmanr
 
     frame = pd.concat([pd.read_csv(path) for path in args.csv], ignore_index=True)
-    settings = frame.get("settings", pd.Series("", index=frame.index)).fillna("")
+    settings = frame.get("settings", pd.Series("", index=frame.index)).astype(object).fillna("")
     frame["run"] = (
         frame["head"]
         + np.where(
@@ -166,6 +166,10 @@ def tables(args: argparse.Namespace) -> int:
     common = set(ref.index)
     for _, group in runs:
         common &= set(group.set_index(list(PARAMS)).index)
+    if args.without_bone_contact:
+        # The spoon pinching tissue against bone measures the pinched layer's elements, not the bite.
+        common &= set(ref.index[ref["bone_contact_s"] == 0])
+        lines[0] += "; only the bites without bone contact in the reference run"
     common = sorted(common)
     for metric in args.metrics.split(","):
         lines += [
@@ -236,6 +240,11 @@ def main(argv: list[str] | None = None) -> int:
     table.add_argument("--metrics", default=",".join(TABLE_METRICS))
     table.add_argument("--uniform", default=r"u|v", help="regex of the uniform heads' names (Richardson)")
     table.add_argument("--markdown", help="also write the tables here")
+    table.add_argument(
+        "--without-bone-contact",
+        action="store_true",
+        help="sum and rank only the bites whose reference run never touches bone",
+    )
     args = parser.parse_args(argv)
     return run(args) if args.command == "run" else tables(args)
 
