@@ -251,7 +251,7 @@ def test_cli_rebuild_of_the_default_reproduces_the_shipped_counts(tmp_path, head
     built = _cli("build", "--out", str(tmp_path / "default"))
     assert built.returncode == 0, built.stderr
     info = load_head(tmp_path / "default").info
-    # tetrahedralize guarantees the count within its tolerance of the target, not of the shipped head's
+    # tetrahedralize tries until the count is within its tolerance of the target, not of the shipped head's
     # own draw (366): a rebuild gave 317, 25 from the target but 49 from the shipped head.
     assert abs(info["nvertex"] - 342) <= VERTEX_TOLERANCE * 342
     assert info["source_sha256"] == head.info["source_sha256"]  # the same procedural surface

@@ -81,3 +81,21 @@ def test_a_stalled_trial_is_one_trial_and_the_next_meshes_one_vertex_more(proced
     first = int(said[0].split(": ")[1].split()[0])
     second = int(said[1].split(": ")[1].split()[0])
     assert second == first + 1 and len(runs) == len(said)
+
+
+def test_a_trial_far_off_the_target_is_followed_by_one_sized_by_the_ratio(procedural_surface, monkeypatch):
+    """The first trial meshes a surface decimated to a third of its size, so its count lands far below the
+    target; the next trials must step by the count's ratio. Halving towards the whole 57,024-vertex
+    surface spent all ten trials above the target and raised."""
+    real = tetra._decimate
+    calls: list[int] = []
+
+    def halved_once(surface, n_surface):
+        calls.append(n_surface)
+        return real(surface, n_surface // 3 if len(calls) == 1 else n_surface)
+
+    monkeypatch.setattr(tetra, "_decimate", halved_once)
+    said: list[str] = []
+    mesh = tetrahedralize(procedural_surface.mesh, 342, progress=said.append)
+    assert abs(mesh.nvert - 342) <= 0.12 * 342, said
+    assert len(said) <= 5 and max(calls) < 4 * calls[0], said

@@ -285,6 +285,10 @@ def tetrahedralize(
     ``mouth``: grade the mesh, fine around the mouth (the coarse rest is what the target adjusts).
     ``time_limit_s``: one fTetWild run's limit; a run past it (fTetWild stalls on a few inputs, not
     reproducibly) or that fails counts as a trial, and the next trial meshes a decimation one vertex larger.
+
+    Trials go on until a mesh with good elements is within ``tolerance`` of the target or ``max_trials``
+    have run; then the closest good mesh is taken if it is within 50% of the target (a user's surface
+    may not mesh closer), else this raises.
     """
     if envelope_m is not None and not envelope_m > 0:
         raise TetError(f"envelope {envelope_m:g} m must be positive")
@@ -332,9 +336,12 @@ def tetrahedralize(
             hi = n_surface
         else:
             lo = n_surface
-        if hi - lo <= 1:
-            break
-        n_surface = (lo + hi) // 2
+        if hi - lo <= 1:  # the bracket has closed on fTetWild's noise: a neighbouring decimation may land
+            n_surface = _nudged(n_surface, len(surface.vertices))
+            continue
+        # The tet count is about proportional to the surface's, so step by the ratio (kept inside the
+        # bracket): halving towards the full surface's ~10^4 vertices spent the trials far from the target.
+        n_surface = min(hi - 1, max(lo + 1, round(n_surface * target_vertices / mesh.nvert)))
     if best is None or best_count is None:
         raise TetError(
             f"no fTetWild trial gave usable elements (last: {problem}); try another --vertices (or a longer "
