@@ -350,6 +350,9 @@ class HeadConfig:
     #: Bisect the elements within 30 mm of the lip centre until no edge there is longer (mm; 0: as built).
     #: For the procedural head and a head folder alike (``mjxbite.head.refine``; docs/convergence.md: 7).
     lip_max_edge_mm: float = _f(0.0, lo=0.0)
+    #: The lip refinement also reaches along the mouth's axis this far behind the lip centre (mm; 0: the
+    #: lips only): the cavity, where tilted bites press (docs/convergence.md, "The cavity": 90).
+    refine_depth_mm: float = _f(0.0, lo=0.0, hi=200.0)
     #: The tissue's element energy: "built" keeps the head's own (the shipped head's is StVK, new builds'
     #: Stable Neo-Hookean), "stvk" or "stable_neo_hookean" set it on any head (same mesh): compare heads
     #: on one energy, which moves the forces up to 3x on a refined head (docs/convergence.md).
@@ -372,6 +375,14 @@ class HeadConfig:
                 f"{self.source!r}, a built folder: set mouth_vertices = 0, or build the folder graded "
                 "(python -m mjxbite.head build --mouth-vertices N)",
                 key="head.mouth_vertices",
+            )
+
+        if self.refine_depth_mm and not self.lip_max_edge_mm:
+            raise ConfigError(
+                f"'head.refine_depth_mm' {_show(self.refine_depth_mm)} extends the lip refinement into the "
+                "cavity, but head.lip_max_edge_mm is 0 (no refinement): set lip_max_edge_mm (7: "
+                "docs/convergence.md) or refine_depth_mm = 0",
+                key="head.refine_depth_mm",
             )
 
     def effective_material(self) -> tuple[float, float]:

@@ -661,14 +661,17 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
     options = HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement())
     # A procedural build keeps its own rule (HeadOptions.skinning) unless the config ties it again.
     rule = options.skinning if hc.skinning == "built" else SkinningRule(hc.skinning)
-    if hc.source == "default" and (shipped := shipped_head(options, rule, hc.lip_max_edge_mm)) is not None:
+    refinement = (hc.lip_max_edge_mm, hc.refine_depth_mm)
+    if hc.source == "default" and (shipped := shipped_head(options, rule, *refinement)) is not None:
         head = shipped
     else:
         head = default_head(options) if hc.source == "default" else load_head(hc.source)
         if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
             head = reskinned_head(head, rule)
         if hc.lip_max_edge_mm > 0:
-            head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0)
+            head = refined_head(
+                head, max_edge_m=hc.lip_max_edge_mm / 1000.0, depth_m=hc.refine_depth_mm / 1000.0
+            )
     if hc.elastic_model != "built":
         head = with_elastic_model(head, ElasticModel(hc.elastic_model))
     young, poisson = hc.effective_material()

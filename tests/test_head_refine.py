@@ -151,3 +151,33 @@ def test_a_config_names_the_refinement_and_the_energy_and_the_scene_gets_them(re
         with_overrides(default_config(), {"head.source": str(tmp_path), "head.mouth_vertices": 3000})
     with pytest.raises(ConfigError, match="below 50"):
         with_overrides(default_config(), {"head.mouth_vertices": 10})
+
+
+def test_a_config_refines_along_the_cavity_and_needs_the_lip_bound_for_it(refined, tmp_path, monkeypatch):
+    """``head.refine_depth_mm`` carries the config's refinement along the mouth's axis: more elements than
+    the lips alone, recorded in ``head.json`` and cached apart from the lips-only head; without a lip
+    bound it is refused, naming both keys."""
+    from mjxbite.config import ConfigError, default_config, with_overrides
+    from mjxbite.scene import head_from_config
+
+    monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
+    _, lips = refined
+    cfg = with_overrides(
+        default_config(), {"head.lip_max_edge_mm": 1000 * MAX_EDGE_M, "head.refine_depth_mm": 60}
+    )
+    head = head_from_config(cfg)
+    assert head.info["lip_refinement"]["depth_m"] == pytest.approx(0.060)
+    assert head.info["nvertex"] > lips.info["nvertex"]
+    deep = _mesh(head)
+    centres = deep.vertices[deep.tets].mean(axis=1)
+    # the mouth frame's x points out of the mouth: the cavity lies at negative x behind the lip centre
+    behind = (
+        (centres[:, 0] < -0.04)
+        & (centres[:, 0] > -0.06)
+        & (np.linalg.norm(centres[:, 1:], axis=1) < RADIUS_M)
+    )
+    ends = deep.vertices[deep.tets[behind][:, TET_EDGES]]
+    assert behind.any() and np.linalg.norm(ends[..., 0, :] - ends[..., 1, :], axis=-1).max() <= MAX_EDGE_M
+    assert head_from_config(cfg).xml == head.xml  # made once, then read from the cache
+    with pytest.raises(ConfigError, match=r"head.refine_depth_mm.*lip_max_edge_mm is 0"):
+        with_overrides(default_config(), {"head.refine_depth_mm": 60})

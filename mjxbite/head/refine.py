@@ -184,9 +184,10 @@ def refine_mouth(
     return BuiltHead(spec.to_xml(), info, head.surface)
 
 
-def refined_head(head: BuiltHead, *, max_edge_m: float) -> BuiltHead:
-    """``refine_mouth(head, max_edge_m=...)`` at the lips (the default radius), made once per head and
-    bound and kept in mjxbite's cache: a sweep's config (``head.lip_max_edge_mm``) names the refinement,
-    and refining a 1,600-vertex head to 5 mm takes about a minute."""
-    key = hashlib.sha256(f"{__version__}|{BISECTION}|{max_edge_m!r}|{head.xml}".encode()).hexdigest()[:16]
-    return cached_head(f"refined-{key}", lambda: refine_mouth(head, max_edge_m=max_edge_m))
+def refined_head(head: BuiltHead, *, max_edge_m: float, depth_m: float = 0.0) -> BuiltHead:
+    """``refine_mouth(head, max_edge_m=..., depth_m=...)`` (the default radius), made once per head and
+    bound and kept in mjxbite's cache: a sweep's config (``head.lip_max_edge_mm``, ``refine_depth_mm``)
+    names the refinement, and refining a 1,600-vertex head to 5 mm takes about a minute."""
+    bound = f"{max_edge_m!r}" + (f"|{depth_m!r}" if depth_m else "")  # lips-only keys stay as they were
+    key = hashlib.sha256(f"{__version__}|{BISECTION}|{bound}|{head.xml}".encode()).hexdigest()[:16]
+    return cached_head(f"refined-{key}", lambda: refine_mouth(head, max_edge_m=max_edge_m, depth_m=depth_m))
