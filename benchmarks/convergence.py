@@ -183,9 +183,10 @@ def tables(args: argparse.Namespace) -> int:
             values = group.set_index(list(PARAMS)).loc[common, metric]
             total, ref_total = values.sum(), ref_values.sum()
             rho = spearmanr(values, ref_values).statistic if len(common) > 2 else np.nan
+            change = f"{100 * (total / ref_total - 1):+.1f}%" if ref_total else "-"  # none in the reference
             lines.append(
                 f"| {name} | {group['nvertex'].iloc[0]} | {1e3 * group['timestep_s'].iloc[0]:g} | {total:.4g}"
-                f" | {100 * (total / ref_total - 1):+.1f}% | {rho:.2f} | {group['wall_s'].iloc[0]:.0f} |"
+                f" | {change} | {rho:.2f} | {group['wall_s'].iloc[0]:.0f} |"
             )
         uniform = frame[frame["head"].str.match(args.uniform)].groupby("run")
         if uniform.ngroups >= 3:
