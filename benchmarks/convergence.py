@@ -12,6 +12,12 @@ sum of each metric, its change against the reference run (``--reference``, defau
 the Spearman rank correlation of the panel against it, and a Richardson estimate of the converged value:
 
     python benchmarks/convergence.py tables conv.csv [conv2.csv ...] --reference u3000a
+
+``where`` reads the per-vertex impulse maps of sweeps' HDF5 results and says where on the head each
+bite's soft impulse lands, in bands of distance from the lip centre (a refinement changes the force only
+where it changes the elements), as a markdown table and optionally a bar chart:
+
+    python benchmarks/convergence.py where lips7=ref.h5 cavity7=deep.h5 --plot where.png
 """
 
 from __future__ import annotations
@@ -212,6 +218,91 @@ def tables(args: argparse.Namespace) -> int:
     return 0
 
 
+def where(args: argparse.Namespace) -> int:
+    from mjxbite import store
+
+    edges = [0.0, *(float(x) for x in args.bands_mm.split(",")), np.inf]
+    names = [
+        f"{a:g}-{b:g} mm" if np.isfinite(b) else f"> {a:g} mm"
+        for a, b in zip(edges[:-1], edges[1:], strict=True)
+    ]
+    rows = []
+    for labelled in args.results:
+        label, _, path = labelled.rpartition("=")
+        frame, maps = store.load(path), store.load_maps(path)
+        distance_mm = 1000.0 * np.linalg.norm(maps["vertices"], axis=1)  # mouth frame: the lip centre at 0
+        band = np.digitize(distance_mm, edges[1:-1])
+        for i, bite in enumerate(frame[list(PARAMS)].itertuples(index=False)):
+            if frame["status"].iloc[i] != "ok":
+                continue
+            impulse = np.bincount(band, weights=maps["vertex_impulse_n_s"][i], minlength=len(names))
+            rows.append(
+                {
+                    "bite": "/".join(f"{v:g}" for v in bite),
+                    "head": label or Path(path).stem,
+                    **dict(zip(names, impulse, strict=True)),
+                }
+            )
+    table = pd.DataFrame(rows)
+    if not table.empty:  # the bites every head finished, so that the heads are compared bite for bite
+        table = table[table.groupby("bite")["head"].transform("nunique") == table["head"].nunique()]
+    if table.empty:
+        print("no finished bites in these results")
+        return 1
+    table["total"] = table[names].sum(axis=1)
+    lines = ["| bite | head | " + " | ".join(names) + " | total (N s) |", "|---" * (len(names) + 3) + "|"]
+    lines += [
+        f"| {r['bite']} | {r['head']} | "
+        + " | ".join(f"{r[n]:.1f}" for n in names)
+        + f" | {r['total']:.1f} |"
+        for r in table.to_dict("records")
+    ]
+    print("\n".join(lines))
+    if args.plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        heads = list(dict.fromkeys(table["head"]))
+        bites = list(dict.fromkeys(table["bite"]))
+        width = 0.8 / len(heads)
+        colours = plt.get_cmap("viridis")(np.linspace(0.1, 0.9, len(names)))
+        fig, ax = plt.subplots(figsize=(max(5.5, 1.6 + 1.4 * len(bites)), 4.2))
+        for k, head in enumerate(heads):
+            part = table[table["head"] == head].set_index("bite").reindex(bites)
+            bottom = np.zeros(len(bites))
+            for n, colour in zip(names, colours, strict=True):
+                x = np.arange(len(bites)) + (k - (len(heads) - 1) / 2) * width
+                ax.bar(
+                    x,
+                    part[n].fillna(0),
+                    width * 0.95,
+                    bottom=bottom,
+                    color=colour,
+                    label=n if k == 0 else None,
+                    edgecolor="black",
+                    linewidth=0.3,
+                )
+                bottom += part[n].fillna(0).to_numpy()
+            for x, top in zip(
+                np.arange(len(bites)) + (k - (len(heads) - 1) / 2) * width, bottom, strict=True
+            ):
+                ax.text(x, top, head, rotation=90, ha="center", va="bottom", fontsize=7)
+        ax.set_xticks(np.arange(len(bites)), bites)
+        ax.set(
+            xlabel="bite (entry angle / depth / exit angle / exit depth)",
+            ylabel="soft-tissue impulse (N s)",
+            title="Where the soft impulse lands",
+        )
+        ax.legend(fontsize=7, title="from the lip centre", title_fontsize=7)
+        ax.margins(y=0.18)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=130)
+        print(f"wrote {args.plot}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -246,8 +337,12 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="sum and rank only the bites whose reference run never touches bone",
     )
+    located = sub.add_parser("where", help="where each bite's soft impulse lands (per-vertex maps)")
+    located.add_argument("results", nargs="+", metavar="[LABEL=]RESULTS.h5", help="sweep results with maps")
+    located.add_argument("--bands-mm", default="30,45,60,75,90", help="band edges from the lip centre (mm)")
+    located.add_argument("--plot", help="also draw the bands as stacked bars (PNG)")
     args = parser.parse_args(argv)
-    return run(args) if args.command == "run" else tables(args)
+    return {"run": run, "tables": tables, "where": where}[args.command](args)
 
 
 if __name__ == "__main__":
