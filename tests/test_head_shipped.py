@@ -71,6 +71,25 @@ def test_the_reference_config_gets_the_committed_folder_without_a_build(referenc
     assert not list(tmp_path.rglob("*")), "a shipped recipe was built, reskinned or refined into the cache"
 
 
+@pytest.mark.benchmark  # refining 3,944 to 12,878 vertices: 1-3 min on a 2-core machine
+def test_the_reference_refined_into_the_cavity_is_the_committed_head_refined(
+    reference_cfg, tmp_path, monkeypatch
+):
+    """``head.refine_depth_mm`` on the reference recipe refines the committed folder (the same head on every
+    machine) instead of building the recipe again with fTetWild."""
+    from mjxbite.config import with_overrides
+
+    monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
+    head = head_from_config(with_overrides(reference_cfg, {"head.refine_depth_mm": 90}))
+    committed = json.loads((shipped_head_dir("reference") / "head.json").read_text())
+    assert head.info["lip_refinement"]["from_vertices"] == committed["nvertex"]
+    assert head.info["lip_refinement"]["depth_m"] == pytest.approx(0.09)
+    assert head.info["nvertex"] > 3 * committed["nvertex"]
+    assert [p.name.split("-")[0] for p in (tmp_path / "heads").iterdir()] == [
+        "refined"
+    ]  # no build, no reskin
+
+
 def test_the_reference_scene_holds_still_without_warnings(reference_cfg):
     """Menagerie-style, as tests/test_scene.py does for the default head: 0.1 s at rest, no warning."""
     scene = scene_from_config(reference_cfg)
