@@ -295,7 +295,13 @@ def where(args: argparse.Namespace) -> int:
             ylabel="soft-tissue impulse (N s)",
             title="Where the soft impulse lands",
         )
-        ax.legend(fontsize=7, title="from the lip centre", title_fontsize=7)
+        ax.legend(
+            fontsize=7,
+            title="from the lip centre",
+            title_fontsize=7,
+            loc="upper left",
+            bbox_to_anchor=(1.01, 1),
+        )
         ax.margins(y=0.18)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=130)
