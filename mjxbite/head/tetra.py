@@ -340,7 +340,7 @@ def tetrahedralize(
             n_surface = _nudged(n_surface, len(surface.vertices))
             continue
         # The tet count is about proportional to the surface's, so step by the ratio (kept inside the
-        # bracket): halving towards the full surface's ~10^4 vertices spent the trials far from the target.
+        # bracket): halving towards the whole surface's tens of thousands spent the trials far from the target.
         n_surface = min(hi - 1, max(lo + 1, round(n_surface * target_vertices / mesh.nvert)))
     if best is None or best_count is None:
         raise TetError(
