@@ -272,8 +272,8 @@ def where(args: argparse.Namespace) -> int:
         for k, head in enumerate(heads):
             part = table[table["head"] == head].set_index("bite").reindex(bites)
             bottom = np.zeros(len(bites))
+            x = np.arange(len(bites)) + (k - (len(heads) - 1) / 2) * width
             for n, colour in zip(names, colours, strict=True):
-                x = np.arange(len(bites)) + (k - (len(heads) - 1) / 2) * width
                 ax.bar(
                     x,
                     part[n].fillna(0),
@@ -285,10 +285,8 @@ def where(args: argparse.Namespace) -> int:
                     linewidth=0.3,
                 )
                 bottom += part[n].fillna(0).to_numpy()
-            for x, top in zip(
-                np.arange(len(bites)) + (k - (len(heads) - 1) / 2) * width, bottom, strict=True
-            ):
-                ax.text(x, top, head, rotation=90, ha="center", va="bottom", fontsize=7)
+            for at, top in zip(x, bottom, strict=True):
+                ax.text(at, top, head, rotation=90, ha="center", va="bottom", fontsize=7)
         ax.set_xticks(np.arange(len(bites)), bites)
         ax.set(
             xlabel="bite (entry angle / depth / exit angle / exit depth)",
