@@ -159,6 +159,22 @@ def test_warp_labels_nan_trajectory_only(scene2ms):
     assert np.isfinite(r.traces["force_mean_n"]).all()
 
 
+@pytest.mark.gpu
+def test_warp_labels_energy_blowup_only_that_trajectory(scene2ms):
+    """The C MuJoCo test's flung spoon on MuJoCo Warp, whose kinetic energy the engine reduces itself
+    (engines/warp.py). Measured on Warp's CPU device (~2 min, hence GPU-only in CI): DIVERGED, "kinetic
+    energy blow-up at step 101" (C MuJoCo: WARNING or DIVERGED by step 150)."""
+    from mjxbite.engines.warp import WarpEngine
+
+    plan = _plan(scene2ms, n=200)
+    plan.spoon_pos[1, 100:] += np.array([-0.3, 0.0, 0.05])
+    r = WarpEngine().run(scene2ms, plan)
+    assert r.status[0] == Status.OK and r.failed_step[0] == -1
+    assert r.status[1] == Status.DIVERGED
+    assert 100 <= r.failed_step[1] < 150
+    assert "kinetic energy blow-up" in r.messages[1]
+
+
 def test_warp_refuses_a_model_c_mujoco_rejects_at_step_0():
     """MuJoCo Warp raises no MuJoCo warnings, so it used to run the stiff dt 5 ms head (which C MuJoCo
     rejects with mjWARN_INERTIA at step 0) with no label; a C MuJoCo probe now labels the whole batch."""

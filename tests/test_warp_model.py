@@ -52,3 +52,50 @@ def test_net_force_sensor_sums_every_contact_as_c_mujoco():
         assert int(d.overflow.numpy()[0]) == 0  # no buffer, the sensor's matches included, overflowed
         # float32 on the device against float64 here; the normal force (~1.1 N) to 1e-4
         np.testing.assert_allclose(d.sensordata.numpy()[0], data.sensordata, rtol=1e-4, atol=2e-5)
+
+
+#: A free body carrying a hinged arm: a mass matrix with off-diagonal terms between the dofs.
+ARM_XML = """
+<mujoco>
+  <worldbody>
+    <body name="base" pos="0 0 1">
+      <freejoint/>
+      <geom type="box" size="0.05 0.03 0.02" mass="0.4"/>
+      <body name="arm" pos="0.05 0 0">
+        <joint name="hinge" type="hinge" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0.2 0 0" size="0.01" mass="0.2"/>
+      </body>
+    </body>
+  </worldbody>
+  <sensor><e_kinetic/></sensor>
+</mujoco>
+"""
+
+
+def test_kinetic_energy_reduced_by_the_engine_equals_c_mujocos_sensor():
+    """The engine reduces 0.5 qvel (M qvel) itself: MuJoCo Warp's own sensor compiles one tile module
+    per head size, for minutes on a fine head (engines/warp.py), so the device model turns it off."""
+    pytest.importorskip("mujoco_warp")
+    import mujoco_warp as mjw
+    import warp as wp
+
+    from mjxbite.engines import warp_kernels as wk
+    from mjxbite.engines.warp import device_model, quiet_warp
+
+    model = mujoco.MjModel.from_xml_string(ARM_XML)
+    data = mujoco.MjData(model)
+    data.qvel[:] = [0.3, -0.2, 0.1, 1.5, -0.7, 0.4, 2.0]
+    mujoco.mj_forward(model, data)
+    assert data.sensordata[0] > 0.01
+    quiet_warp()
+    with wp.ScopedDevice("cpu"):
+        m = device_model(model, nconmax=8)
+        assert not m.sensor_e_kinetic
+        d = mjw.put_data(model, data, nworld=1, nconmax=8, njmax=32)
+        mjw.forward(m, d)
+        mqvel = wp.zeros((1, model.nv), dtype=float)
+        acc = wp.zeros((1, wk.NACC), dtype=float)
+        mjw.mul_m(m, d, mqvel, d.qvel)
+        wp.launch(wk.accumulate_kinetic, dim=(1, model.nv), inputs=[d.qvel, mqvel], outputs=[acc])
+        # float32 on the device against float64 here
+        np.testing.assert_allclose(acc.numpy()[0, wk.A_KINETIC], data.sensordata[0], rtol=1e-5)

@@ -95,6 +95,10 @@ def device_model(model: mujoco.MjModel, nconmax: int) -> mujoco_warp.Model:
     # only buffer overflows, which corrupt results, are reported and labelled.
     m.opt.warn_overflow = int(_buffer_overflows(mjw.OverflowType))
     m.opt.contact_sensor_maxmatch = int(nconmax)
+    # MuJoCo Warp's kinetic-energy sensor loads a world's qvel as one tile of nv: a module per head
+    # size whose sm_90 compile grows faster than nv (one CPU core: 2 min at 8,131 dofs, 8-10 min at
+    # ~11,900, unfinished after 18 min at 25,066). The engine reduces the energy itself instead.
+    m.sensor_e_kinetic = False
     return m
 
 
@@ -291,6 +295,7 @@ class WarpEngine(Engine):
         tables = wk.readout_tables(scene.readout)
         nsurf = max(1, scene.readout.surface.nsurf if scene.readout.surface is not None else 0)
         acc = wp.zeros((nworld, wk.NACC), dtype=float)
+        mqvel = wp.zeros((nworld, model.nv), dtype=float)
         load = wp.zeros((nworld, nsurf), dtype=float)
         world_impulse = wp.zeros((nworld, nsurf), dtype=float)
         impulse = wp.zeros((ntraj, nsurf), dtype=float)
@@ -369,6 +374,9 @@ class WarpEngine(Engine):
                 ],
                 outputs=[acc, load],
             )  # fmt: skip
+            # After the step, like MJX-JAX's: the new velocities in the mass matrix of the step's start.
+            mjw.mul_m(m, d, mqvel, d.qvel)
+            wp.launch(wk.accumulate_kinetic, dim=(nworld, model.nv), inputs=[d.qvel, mqvel], outputs=[acc])
             wp.launch(
                 wk.finish_record,
                 dim=nworld,

@@ -33,6 +33,7 @@ __all__ = [
     "Schedule",
     "SensorAddresses",
     "accumulate_contacts",
+    "accumulate_kinetic",
     "advance",
     "apply_inputs",
     "clear_reset",
@@ -58,7 +59,7 @@ _ENTRY = wp.constant(int(Phase.ENTRY))
 _EXIT = wp.constant(int(Phase.EXIT))
 
 # Per-world accumulators of one step (columns of ``acc``; BAD counts contacts whose force is not finite).
-NACC = 11
+NACC = 12
 A_SUM = wp.constant(0)
 A_COUNT = wp.constant(1)
 A_SOFT = wp.constant(2)
@@ -70,6 +71,7 @@ A_MAX = wp.constant(7)
 A_MIN_DIST = wp.constant(8)
 A_BAD = wp.constant(9)
 A_LOWER_LIP = wp.constant(10)
+A_KINETIC = wp.constant(11)
 
 # Columns of the record (``mjxbite.readout.REDUCED_COLUMNS``) as Warp compile-time constants.
 C_MEAN = wp.constant(REDUCED["force_mean_n"])
@@ -464,23 +466,18 @@ def clear_reset(sched: Schedule):
 
 @wp.struct
 class SensorAddresses:
-    """Where the record's non-contact columns sit in sensordata (``mjxbite.readout.SensorLayout``)."""
+    """Where the record's sensor columns sit in sensordata (``mjxbite.readout.SensorLayout``; the kinetic
+    energy is reduced by ``accumulate_kinetic`` instead)."""
 
     net: int
     jaw: int
     tip: int
-    kinetic: int
 
 
 def sensor_addresses(layout) -> SensorAddresses:
     """The kernel's view of a ``mjxbite.readout.SensorLayout``."""
     adr = SensorAddresses()
-    adr.net, adr.jaw, adr.tip, adr.kinetic = (
-        layout.net_adr,
-        layout.jaw_adr,
-        layout.tip_pos_adr,
-        layout.kinetic_adr,
-    )
+    adr.net, adr.jaw, adr.tip = layout.net_adr, layout.jaw_adr, layout.tip_pos_adr
     return adr
 
 
@@ -675,6 +672,15 @@ def accumulate_contacts(
 
 
 @wp.kernel
+def accumulate_kinetic(
+    qvel: wp.array2d(dtype=float), mqvel: wp.array2d(dtype=float), acc: wp.array2d(dtype=float)
+):
+    """One dof's share of its world's kinetic energy, 0.5 qvel (M qvel), into the step's accumulators."""
+    world, dof = wp.tid()
+    wp.atomic_add(acc, world, A_KINETIC, 0.5 * qvel[world, dof] * mqvel[world, dof])
+
+
+@wp.kernel
 def finish_record(
     step: wp.array(dtype=int),
     ring_len: int,
@@ -711,7 +717,7 @@ def finish_record(
         ring[row, world, C_NET + j] = sensordata[world, adr.net + j]
         ring[row, world, C_TIP + j] = sensordata[world, adr.tip + j]
     ring[row, world, C_JAW] = sensordata[world, adr.jaw]
-    ring[row, world, C_KINETIC] = sensordata[world, adr.kinetic]
+    ring[row, world, C_KINETIC] = acc[world, A_KINETIC]
     finite = float(1.0)
     if acc[world, A_BAD] > 0.0:
         finite = 0.0
