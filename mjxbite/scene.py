@@ -661,20 +661,16 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
     options = HeadOptions(vertices=hc.vertices, mouth=hc.mouth_refinement())
     # A procedural build keeps its own rule (HeadOptions.skinning) unless the config ties it again.
     rule = options.skinning if hc.skinning == "built" else SkinningRule(hc.skinning)
-    depth_m = hc.refine_depth_mm / 1000.0
-    refinement = (hc.lip_max_edge_mm, hc.refine_depth_mm)
-    if hc.source == "default" and (shipped := shipped_head(options, rule, *refinement)) is not None:
-        head = shipped
-    elif hc.source == "default" and depth_m and (lips := shipped_head(options, rule, hc.lip_max_edge_mm)):
-        # The shipped lips-only build refined on into the cavity: the same head on every machine, where a
-        # new build would be another fTetWild mesh.
-        head = refined_head(lips, max_edge_m=hc.lip_max_edge_mm / 1000.0, depth_m=depth_m)
-    else:
+    # A shipped recipe is the committed folder, the same head on every machine (a new build would be
+    # another fTetWild mesh); a cavity refinement asked for on top of it refines that folder on.
+    head = shipped_head(options, rule, hc.lip_max_edge_mm) if hc.source == "default" else None
+    refine = hc.lip_max_edge_mm > 0 and (head is None or hc.refine_depth_mm > 0)
+    if head is None:
         head = default_head(options) if hc.source == "default" else load_head(hc.source)
         if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
             head = reskinned_head(head, rule)
-        if hc.lip_max_edge_mm > 0:
-            head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0, depth_m=depth_m)
+    if refine:
+        head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0, depth_m=hc.refine_depth_mm / 1000.0)
     if hc.elastic_model != "built":
         head = with_elastic_model(head, ElasticModel(hc.elastic_model))
     young, poisson = hc.effective_material()

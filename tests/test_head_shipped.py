@@ -40,7 +40,7 @@ def test_every_shipped_head_is_the_build_of_its_recipe(name):
         assert tuple(built["centre_m"]) == mouth.centre_m
     refined = info.get("lip_refinement")
     assert (1000.0 * refined["max_edge_m"] if refined else 0.0) == pytest.approx(recipe.lip_max_edge_mm)
-    assert (1000.0 * refined.get("depth_m", 0.0) if refined else 0.0) == pytest.approx(recipe.refine_depth_mm)
+    assert not (refined or {}).get("depth_m"), "a shipped recipe refines the lips only"
     # fTetWild lands within about 10% of the target (before any refinement at the lips).
     built_vertices = refined["from_vertices"] if refined else info["nvertex"]
     assert abs(built_vertices / recipe.options.vertices - 1) < 0.1
@@ -50,7 +50,6 @@ def test_a_recipe_one_setting_off_is_not_shipped():
     graded = HeadOptions(vertices=1600, mouth=MouthRefinement(3000, 0.075))
     assert shipped_head(graded, SkinningRule.FOOTPRINT, 7.0) is not None
     assert shipped_head(graded, SkinningRule.FOOTPRINT, 6.0) is None
-    assert shipped_head(graded, SkinningRule.FOOTPRINT, 7.0, 90.0) is None  # the cavity refined too
     assert shipped_head(graded, SkinningRule.CONTACTS, 7.0) is None
     assert shipped_head(HeadOptions(vertices=1600), SkinningRule.FOOTPRINT, 7.0) is None
     assert shipped_head(HeadOptions(vertices=700)) is None

@@ -28,15 +28,11 @@ class ShippedHead:
     options: HeadOptions  # the procedural build
     skinning: SkinningRule = SkinningRule.CONTACTS  # tied again by this rule after the build
     lip_max_edge_mm: float = 0.0  # then refined at the lips to this edge length (0: not refined)
-    refine_depth_mm: float = 0.0  # and along the mouth's axis this far behind the lips (0: the lips only)
 
-    def matches(
-        self, options: HeadOptions, skinning: SkinningRule, lip_max_edge_mm: float, refine_depth_mm: float
-    ) -> bool:
-        """Whether a head built with ``options``, tied by ``skinning`` and refined to ``lip_max_edge_mm``
-        (to ``refine_depth_mm`` behind the lips) is this recipe."""
-        recipe = (options, skinning, lip_max_edge_mm, refine_depth_mm)
-        return (self.options, self.skinning, self.lip_max_edge_mm, self.refine_depth_mm) == recipe
+    def matches(self, options: HeadOptions, skinning: SkinningRule, lip_max_edge_mm: float) -> bool:
+        """Whether a head built with ``options``, tied by ``skinning`` and refined at the lips to
+        ``lip_max_edge_mm`` is this recipe."""
+        return (self.options, self.skinning, self.lip_max_edge_mm) == (options, skinning, lip_max_edge_mm)
 
 
 #: The shipped heads, by folder. ``default``: the paper's 342-vertex target (366 built), the paper's
@@ -61,12 +57,10 @@ def shipped_head(
     options: HeadOptions,
     skinning: SkinningRule = SkinningRule.CONTACTS,
     lip_max_edge_mm: float = 0.0,
-    refine_depth_mm: float = 0.0,
 ) -> BuiltHead | None:
     """The committed head of this recipe, or None where none is shipped (build it then)."""
     for head in SHIPPED_HEADS.values():
         folder = shipped_head_dir(head.folder)
-        recipe = (options, skinning, lip_max_edge_mm, refine_depth_mm)
-        if head.matches(*recipe) and (folder / "head.json").is_file():
+        if head.matches(options, skinning, lip_max_edge_mm) and (folder / "head.json").is_file():
             return load_head(folder)
     return None
