@@ -20,7 +20,8 @@
 #                     # CONV_GPU_DT / CONV_CPU_DT (default 5e-4), overrides for both in CONV_SET
 #                     # ("KEY=VALUE[+KEY=VALUE]", e.g. scene.iterations=200+head.elastic_model=\"stvk\");
 #                     # CSVs and a log tarball come back
-#   CONV_GPU="HEAD ..." CONV_PAR=4 bash benchmarks/device_session.sh conv-par   # the heads in 4 processes at once
+#   CONV_GPU="HEAD ..." CONV_GPU_DT=1e-3,5e-4 CONV_PAR=4 bash benchmarks/device_session.sh conv-par
+#                     # every (head, timestep) pair its own sweep, 4 processes at once
 #
 # cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
 # on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
@@ -164,15 +165,19 @@ for step in "$@"; do
       tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
       cat "$OUT/${tag}"_*.txt ;;
     conv-par)
-      # conv's MuJoCo Warp half with the heads of CONV_GPU dealt round-robin to CONV_PAR processes (default
-      # 4) at once on the one GPU: a twelve-world panel leaves it mostly idle; one CSV per process
+      # conv's MuJoCo Warp half, every (head of CONV_GPU, timestep of CONV_GPU_DT) pair its own sweep,
+      # dealt round-robin to CONV_PAR processes (default 4) at once on the one GPU: a twelve-world panel
+      # leaves it mostly idle; one CSV per pair
       tag=${CONV_TAG:-conv}; sets_of "${CONV_SET:-}"
-      heads=(${CONV_GPU:-}); par=${CONV_PAR:-4}
+      heads=(${CONV_GPU:-}); IFS=, read -ra dts <<< "${CONV_GPU_DT:-5e-4}"; par=${CONV_PAR:-4}
+      jobs=(); for head in "${heads[@]}"; do for dt in "${dts[@]}"; do jobs+=("$head@$dt"); done; done
       for ((k = 0; k < par; k++)); do
-        share=(); for ((i = k; i < ${#heads[@]}; i += par)); do share+=("${heads[i]}"); done
-        [ ${#share[@]} -gt 0 ] || continue
-        timeout "${CONV_LIMIT_S:-540}" python3 benchmarks/convergence.py run --engine warp --timesteps "${CONV_GPU_DT:-5e-4}" \
-          "${sets[@]}" --out "$OUT/${tag}_warp_p$k.csv" --log-dir /tmp/conv_logs "${share[@]}" > "$OUT/${tag}_warp_p$k.txt" 2>&1 &
+        (for ((i = k; i < ${#jobs[@]}; i += par)); do
+          head=${jobs[i]%@*}; dt=${jobs[i]##*@}
+          timeout "${CONV_LIMIT_S:-540}" python3 benchmarks/convergence.py run --engine warp --timesteps "$dt" \
+            "${sets[@]}" --out "$OUT/${tag}_warp_p${k}_$i.csv" --log-dir /tmp/conv_logs "$head" \
+            > "$OUT/${tag}_warp_p${k}_$i.txt" 2>&1
+        done) &
       done
       wait
       tar -C /tmp -czf "$OUT/${tag}_logs.tgz" conv_logs
