@@ -20,8 +20,8 @@
 #                     # CONV_GPU_DT / CONV_CPU_DT (default 5e-4), overrides for both in CONV_SET
 #                     # ("KEY=VALUE[+KEY=VALUE]", e.g. scene.iterations=200+head.elastic_model=\"stvk\");
 #                     # CSVs and a log tarball come back
-#   CONV_GPU="HEAD ..." CONV_GPU_DT=1e-3,5e-4 CONV_PAR=4 bash benchmarks/device_session.sh conv-par
-#                     # every (head, timestep) pair its own sweep, 4 processes at once
+#   CONV_GPU="HEAD HEAD@2e-3 ..." CONV_GPU_DT=1e-3,5e-4 CONV_PAR=4 bash benchmarks/device_session.sh conv-par
+#                     # every (head, timestep) pair its own sweep (HEAD@DT: that timestep only), 4 at once
 #
 # cache-in (first on a fresh machine) unpacks pieces carried in .wcache/ so that the kernels compiled
 # on an earlier machine of the same GPU architecture load from the cache instead of compiling again.
@@ -170,7 +170,9 @@ for step in "$@"; do
       # leaves it mostly idle; one CSV per pair
       tag=${CONV_TAG:-conv}; sets_of "${CONV_SET:-}"
       heads=(${CONV_GPU:-}); IFS=, read -ra dts <<< "${CONV_GPU_DT:-5e-4}"; par=${CONV_PAR:-4}
-      jobs=(); for head in "${heads[@]}"; do for dt in "${dts[@]}"; do jobs+=("$head@$dt"); done; done
+      jobs=(); for head in "${heads[@]}"; do
+        if [[ $head == *@* ]]; then jobs+=("$head"); else for dt in "${dts[@]}"; do jobs+=("$head@$dt"); done; fi
+      done
       for ((k = 0; k < par; k++)); do
         (for ((i = k; i < ${#jobs[@]}; i += par)); do
           head=${jobs[i]%@*}; dt=${jobs[i]##*@}
