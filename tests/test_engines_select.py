@@ -90,3 +90,19 @@ def test_requested_warp_without_cuda_says_it_runs_on_the_cpu_device(head):
     engine, reason = select_engine("warp", scene, has_cuda=lambda: False)
     assert engine.name == "warp"
     assert "no CUDA device" in reason
+
+
+def test_a_head_too_big_for_mujoco_warps_put_model_is_refused_by_name(flex_scene):
+    """MuJoCo Warp 4.0.0's put_model grows with dofs squared (~16 nv² bytes: OOM-killed at nv 38,634 on
+    a 23 GB machine): past the host's memory the engine says so, instead of the process being killed."""
+    pytest.importorskip("mujoco_warp")
+    from mjxbite.engines.warp import PUT_MODEL_BYTES_PER_NV2, available_memory_bytes, too_big_for_put_model
+
+    model = flex_scene.model
+    need = PUT_MODEL_BYTES_PER_NV2 * model.nv**2
+    why = too_big_for_put_model(model, need - 1)
+    assert why is not None and f"{model.nv} dofs" in why and "--engine cpu" in why
+    assert too_big_for_put_model(model, need) is None
+    assert too_big_for_put_model(model, None) is None  # memory unknown: let MuJoCo Warp try
+    available = available_memory_bytes()
+    assert available is None or available > need  # the shipped head fits any machine that runs the tests

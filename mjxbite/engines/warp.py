@@ -78,6 +78,37 @@ def _buffer_overflows(kind):
     return mask
 
 
+#: Host bytes per nv² that MuJoCo Warp 4.0.0's ``put_model`` peaks at: it builds ``np.triu_indices(nv)``
+#: (two int64 arrays of nv(nv+1)/2) and a bodies-by-dofs table. Measured: killed for want of memory at
+#: 23.7 GB on a 23 GB machine at nv 38,634 (the 12,878-vertex cavity head; 16 nv² = 23.9 GB), and
+#: "Unable to allocate 26.1 GiB" at nv 83,733 (27,911 vertices).
+PUT_MODEL_BYTES_PER_NV2 = 16
+
+
+def available_memory_bytes() -> int | None:
+    """This machine's available memory (Linux's MemAvailable), or None where it cannot be read."""
+    try:
+        with open("/proc/meminfo") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return 1024 * int(line.split()[1])
+    except OSError:
+        pass
+    return None
+
+
+def too_big_for_put_model(model: mujoco.MjModel, available_bytes: int | None) -> str | None:
+    """Why MuJoCo Warp cannot take ``model`` on a host with ``available_bytes`` free, or None."""
+    need = PUT_MODEL_BYTES_PER_NV2 * model.nv**2
+    if available_bytes is None or need <= available_bytes:
+        return None
+    return (
+        f"MuJoCo Warp 4.0.0 needs ~{need / 1e9:.0f} GB of host memory to load a model of {model.nv} dofs "
+        f"(its put_model grows with dofs squared) and {available_bytes / 1e9:.0f} GB is available: run "
+        "this head on the CPU engine (--engine cpu), or use a coarser head"
+    )
+
+
 def device_model(model: mujoco.MjModel, nconmax: int) -> mujoco_warp.Model:
     """``model`` on Warp's current device (``mujoco_warp.Model``) for worlds of ``nconmax`` contacts.
 
@@ -257,7 +288,7 @@ class WarpEngine(Engine):
             return 'mujoco-warp is not installed (pip install -e ".[gpu]")'
         if scene.model.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON and scene.has_flex:
             return "Newton with elastic flex gives NaN on MuJoCo Warp 4.0.0: use solver CG"
-        return None
+        return too_big_for_put_model(scene.model, available_memory_bytes())
 
     def world_count(self, ntraj: int) -> int:
         """Worlds a batch of ``ntraj`` trajectories runs in."""
