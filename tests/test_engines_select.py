@@ -106,3 +106,13 @@ def test_a_head_too_big_for_mujoco_warps_put_model_is_refused_by_name(flex_scene
     assert too_big_for_put_model(model, None) is None  # memory unknown: let MuJoCo Warp try
     available = available_memory_bytes()
     assert available is None or available > need  # the shipped head fits any machine that runs the tests
+
+
+def test_loading_a_head_too_big_for_the_host_raises_before_put_model(flex_scene, monkeypatch):
+    """Every path to MuJoCo Warp's put_model (a run, ``mjxbite warmup``'s walk) stops with the reason."""
+    pytest.importorskip("mujoco_warp")
+    from mjxbite.engines import warp
+
+    monkeypatch.setattr(warp, "available_memory_bytes", lambda: 1)  # a host with no memory free
+    with pytest.raises(EngineError, match=rf"{flex_scene.model.nv} dofs.*--engine cpu"):
+        warp.device_model(flex_scene.model, nconmax=8)

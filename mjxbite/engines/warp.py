@@ -118,6 +118,8 @@ def device_model(model: mujoco.MjModel, nconmax: int) -> mujoco_warp.Model:
     """
     import mujoco_warp as mjw
 
+    if (why := too_big_for_put_model(model, available_memory_bytes())) is not None:
+        raise EngineError(why)
     try:
         m = mjw.put_model(model)
     except NotImplementedError as exc:
