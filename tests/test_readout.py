@@ -155,10 +155,12 @@ def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
     import mujoco_warp as mjw
     import warp as wp
 
+    from mjxbite.engines.warp import device_model
     from mjxbite.engines.warp_kernels import (
         NACC,
         NREDUCED,
         accumulate_contacts,
+        accumulate_kinetic,
         finish_record,
         readout_tables,
         sensor_addresses,
@@ -169,8 +171,14 @@ def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
     _, data = direct_run
     assert data is not None, "no contact-rich step in the plan"
     want, want_load = reduce_mjdata(scene, data)
+    # The engine's kinetic energy is the step's end (the new velocity in the mass matrix of the step's
+    # start: engines/warp.py), where C MuJoCo's sensor is the step's start: the same from this state.
+    mqvel = np.zeros(model.nv)
+    mujoco.mj_mulM(model, data, mqvel, data.qvel)
+    want[REDUCED["kinetic_energy_j"]] = 0.5 * data.qvel @ mqvel
     nworld = 2
     with wp.ScopedDevice("cpu"):
+        m = device_model(model, nconmax=256)
         d = mjw.put_data(model, data, nworld=nworld, nconmax=256, njmax=2048)
         tables = readout_tables(scene.readout)
         nsurf = scene.readout.surface.nsurf
@@ -191,6 +199,9 @@ def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
             ],
             outputs=[acc, load],
         )  # fmt: skip
+        device_mqvel = wp.zeros((nworld, model.nv), dtype=float)
+        mjw.mul_m(m, d, device_mqvel, d.qvel)
+        wp.launch(accumulate_kinetic, dim=(nworld, model.nv), inputs=[d.qvel, device_mqvel], outputs=[acc])
         dt = float(model.opt.timestep)
         wp.launch(
             finish_record,
