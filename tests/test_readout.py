@@ -160,9 +160,9 @@ def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
         NACC,
         NREDUCED,
         accumulate_contacts,
-        accumulate_kinetic,
         finish_record,
         readout_tables,
+        reduce_kinetic_energy,
         sensor_addresses,
     )
 
@@ -199,9 +199,7 @@ def test_warp_device_readout_matches_the_host(deep_bite, direct_run):
             ],
             outputs=[acc, load],
         )  # fmt: skip
-        device_mqvel = wp.zeros((nworld, model.nv), dtype=float)
-        mjw.mul_m(m, d, device_mqvel, d.qvel)
-        wp.launch(accumulate_kinetic, dim=(nworld, model.nv), inputs=[d.qvel, device_mqvel], outputs=[acc])
+        reduce_kinetic_energy(m, d, wp.zeros((nworld, model.nv), dtype=float), acc)
         dt = float(model.opt.timestep)
         wp.launch(
             finish_record,

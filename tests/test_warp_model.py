@@ -93,9 +93,7 @@ def test_kinetic_energy_reduced_by_the_engine_equals_c_mujocos_sensor():
         assert not m.sensor_e_kinetic
         d = mjw.put_data(model, data, nworld=1, nconmax=8, njmax=32)
         mjw.forward(m, d)
-        mqvel = wp.zeros((1, model.nv), dtype=float)
         acc = wp.zeros((1, wk.NACC), dtype=float)
-        mjw.mul_m(m, d, mqvel, d.qvel)
-        wp.launch(wk.accumulate_kinetic, dim=(1, model.nv), inputs=[d.qvel, mqvel], outputs=[acc])
+        wk.reduce_kinetic_energy(m, d, wp.zeros((1, model.nv), dtype=float), acc)
         # float32 on the device against float64 here
         np.testing.assert_allclose(acc.numpy()[0, wk.A_KINETIC], data.sensordata[0], rtol=1e-5)

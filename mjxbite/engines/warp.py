@@ -408,8 +408,7 @@ class WarpEngine(Engine):
                 outputs=[acc, load],
             )  # fmt: skip
             # After the step, like MJX-JAX's: the new velocities in the mass matrix of the step's start.
-            mjw.mul_m(m, d, mqvel, d.qvel)
-            wp.launch(wk.accumulate_kinetic, dim=(nworld, model.nv), inputs=[d.qvel, mqvel], outputs=[acc])
+            wk.reduce_kinetic_energy(m, d, mqvel, acc)
             wp.launch(
                 wk.finish_record,
                 dim=nworld,

@@ -7,17 +7,20 @@ one from the device queue (:func:`retire_refill`): its state is restored to the 
 (:func:`restore_world`, after MuJoCo Warp's own per-world ``reset_data``) and its records go to the new
 trajectory. With one world per trajectory the queue is empty from the start and a finished world idles.
 
-The readout runs on the device in two launches per step, the same formulas as
+The readout runs on the device in three launches per step (and MuJoCo Warp's ``mul_m``), the same formulas as
 :func:`mjxbite.readout.reduce_step` (held to it by a parity test):
 
 - :func:`accumulate_contacts`, one thread per contact of the whole contact pool: classes the contact
   (soft tissue or bone), takes its normal force from the constraint forces, adds it to its world's
   accumulators and, on the flex, to the vertices of the nearest surface triangle;
+- :func:`reduce_kinetic_energy`, one thread per dof: 0.5 qvel (M qvel) into the same accumulators (the
+  fault check's kinetic energy, in place of MuJoCo Warp's sensor: ``engines/warp.py``);
 - :func:`finish_record`, one thread per world: turns the accumulators and the vertex loads into the
   step's record in the ring, adds the loads to the per-vertex impulse map and clears both for the next
   step.
 """
 
+import mujoco_warp as mjw
 import warp as wp
 from mujoco_warp._src.support import contact_force_fn
 
@@ -33,7 +36,6 @@ __all__ = [
     "Schedule",
     "SensorAddresses",
     "accumulate_contacts",
-    "accumulate_kinetic",
     "advance",
     "apply_inputs",
     "clear_reset",
@@ -45,6 +47,7 @@ __all__ = [
     "loop_state",
     "mark_live",
     "readout_tables",
+    "reduce_kinetic_energy",
     "restore_world",
     "retire_refill",
     "schedule",
@@ -467,7 +470,7 @@ def clear_reset(sched: Schedule):
 @wp.struct
 class SensorAddresses:
     """Where the record's sensor columns sit in sensordata (``mjxbite.readout.SensorLayout``; the kinetic
-    energy is reduced by ``accumulate_kinetic`` instead)."""
+    energy is reduced by ``reduce_kinetic_energy`` instead)."""
 
     net: int
     jaw: int
@@ -672,12 +675,19 @@ def accumulate_contacts(
 
 
 @wp.kernel
-def accumulate_kinetic(
+def _kinetic_share(
     qvel: wp.array2d(dtype=float), mqvel: wp.array2d(dtype=float), acc: wp.array2d(dtype=float)
 ):
     """One dof's share of its world's kinetic energy, 0.5 qvel (M qvel), into the step's accumulators."""
     world, dof = wp.tid()
     wp.atomic_add(acc, world, A_KINETIC, 0.5 * qvel[world, dof] * mqvel[world, dof])
+
+
+def reduce_kinetic_energy(m: mjw.Model, d: mjw.Data, mqvel: wp.array, acc: wp.array) -> None:
+    """Every world's kinetic energy, 0.5 qvel (M qvel) with ``d``'s mass matrix, into ``acc``'s column
+    A_KINETIC (``mqvel``: an (nworld, nv) scratch array)."""
+    mjw.mul_m(m, d, mqvel, d.qvel)
+    wp.launch(_kinetic_share, dim=mqvel.shape, inputs=[d.qvel, mqvel], outputs=[acc])
 
 
 @wp.kernel
