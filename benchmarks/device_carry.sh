@@ -13,7 +13,10 @@
 # - the head folders named (head.xml and head.json only) as heads.tar.xz, unpacked into /tmp/heads;
 # - the MuJoCo Warp kernels, compiled here for sm_90 (H100/H200) by mjxbite warmup: the full grid (and
 #   with it the GPU tests, whose scenes launch the same modules), both tiers of bench_batch.py, and
-#   sweeps/three_bites.toml on each head folder (a head of another size adds 3 modules).
+#   sweeps/three_bites.toml on each head folder (a head of another size adds 3 modules); with CONV_SET
+#   ("KEY=VALUE[+KEY=VALUE]", as device_session.sh conv takes it) also sweeps/convergence.toml with those
+#   overrides on the shipped reference head and on each head folder. CARRY_WARM=0 leaves the kernels out
+#   (they then compile on the device machine, ~4 min of its time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 WORK=${WORK:-/tmp/device_carry}
@@ -37,12 +40,22 @@ mkdir -p "$WORK/heads"
 for dir in "$@"; do mkdir -p "$WORK/heads/$(basename "$dir")" && cp "$dir"/head.{xml,json} "$WORK/heads/$(basename "$dir")/"; done
 tar -C "$WORK/heads" -cf - . | xz -9 -T2 > .wcall2/heads.tar.xz
 export WARP_CACHE_PATH="$WORK/wc/warp"
-warm() { python -m mjxbite.warmup "$@" --arch sm_90 | tail -1; }
-warm sweeps/full_factorial.toml
-for tier in mocap rigid; do
-  warm sweeps/default.toml --set scene.tier="\"$tier\"" --set scene.iterations=50
-done
-for dir in "$@"; do warm sweeps/three_bites.toml --set head.source="\"$(realpath "$dir")\""; done
-tar -C "$WORK/wc" -czf - warp | split -b 30m -d - .wcache/wcache.part
+# a head too big to compile for here (MuJoCo Warp's put_model needs ~16 nv^2 bytes) says so and compiles
+# on the device machine instead
+warm() { python -m mjxbite.warmup "$@" --arch sm_90 | tail -1 || echo "not compiled here: $*"; }
+if [ "${CARRY_WARM:-1}" != 0 ]; then
+  warm sweeps/full_factorial.toml
+  for tier in mocap rigid; do
+    warm sweeps/default.toml --set scene.tier="\"$tier\"" --set scene.iterations=50
+  done
+  for dir in "$@"; do warm sweeps/three_bites.toml --set head.source="\"$(realpath "$dir")\""; done
+fi
+if [ -n "${CONV_SET:-}" ]; then
+  sets=(); IFS=+ read -ra kvs <<< "$CONV_SET"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done
+  for dir in assets/heads/reference "$@"; do
+    warm sweeps/convergence.toml "${sets[@]}" --set head.source="\"$(realpath "$dir")\""
+  done
+fi
+[ -d "$WORK/wc" ] && tar -C "$WORK/wc" -czf - warp | split -b 30m -d - .wcache/wcache.part
 du -cb .wcall1/* | tail -1 | sed 's/total/bytes in call 1 (.wcall1)/'
 du -cb .wcall2/* .wcache/* | tail -1 | sed 's/total/bytes in call 2 (.wcall2, .wcache)/'
