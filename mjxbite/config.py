@@ -353,6 +353,9 @@ class HeadConfig:
     #: The lip refinement also reaches along the mouth's axis this far behind the lip centre (mm; 0: the
     #: lips only): the cavity, where tilted bites press (docs/convergence.md, "The cavity": 90).
     refine_depth_mm: float = _f(0.0, lo=0.0, hi=200.0)
+    #: The longest edge left in the cavity, behind the lips (mm; 0: ``lip_max_edge_mm``): a cavity coarser
+    #: than the lips costs less (docs/convergence.md, "The cavity": 9 mm is within 4% of 7 mm).
+    cavity_max_edge_mm: float = _f(0.0, lo=0.0)
     #: The tissue's element energy: "built" keeps the head's own (the shipped head's is StVK, new builds'
     #: Stable Neo-Hookean), "stvk" or "stable_neo_hookean" set it on any head (same mesh): compare heads
     #: on one energy, which moves the forces up to 3x on a refined head (docs/convergence.md).
@@ -384,6 +387,27 @@ class HeadConfig:
                 "docs/convergence.md) or refine_depth_mm = 0",
                 key="head.refine_depth_mm",
             )
+
+        if self.cavity_max_edge_mm and not self.refine_depth_mm:
+            raise ConfigError(
+                f"'head.cavity_max_edge_mm' {_show(self.cavity_max_edge_mm)} sizes the cavity's refinement, but "
+                "head.refine_depth_mm is 0 (the lips only): set refine_depth_mm (90: docs/convergence.md) or "
+                "cavity_max_edge_mm = 0",
+                key="head.cavity_max_edge_mm",
+            )
+
+    def refinements(self, shipped: bool) -> tuple[tuple[float, float], ...]:
+        """The refinements to make, in order, as (max_edge_m, depth_m): the lips (with the cavity where
+        both share one edge length), then the cavity at its own. ``shipped``: the head is a committed
+        folder, whose lips are refined already."""
+        lips_mm, depth_mm = self.lip_max_edge_mm, self.refine_depth_mm
+        cavity_mm = self.cavity_max_edge_mm or lips_mm
+        steps = []
+        if lips_mm and not shipped:
+            steps.append((lips_mm, depth_mm if cavity_mm == lips_mm else 0.0))
+        if depth_mm and (shipped or cavity_mm != lips_mm):
+            steps.append((cavity_mm, depth_mm))
+        return tuple((edge_mm / 1000.0, reach_mm / 1000.0) for edge_mm, reach_mm in steps)
 
     def effective_material(self) -> tuple[float, float]:
         """(young_pa, poisson) for MuJoCo 4.x."""

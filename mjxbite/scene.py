@@ -664,13 +664,13 @@ def head_from_config(cfg: SweepConfig) -> BuiltHead:
     # A shipped recipe is the committed folder, the same head on every machine (a new build would be
     # another fTetWild mesh); a cavity refinement asked for on top of it refines that folder on.
     head = shipped_head(options, rule, hc.lip_max_edge_mm) if hc.source == "default" else None
-    refine = hc.lip_max_edge_mm > 0 and (head is None or hc.refine_depth_mm > 0)
+    refinements = hc.refinements(shipped=head is not None)
     if head is None:
         head = default_head(options) if hc.source == "default" else load_head(hc.source)
         if hc.skinning != "built" and head.info.get("skinning", SkinningRule.CONTACTS) != hc.skinning:
             head = reskinned_head(head, rule)
-    if refine:
-        head = refined_head(head, max_edge_m=hc.lip_max_edge_mm / 1000.0, depth_m=hc.refine_depth_mm / 1000.0)
+    for max_edge_m, depth_m in refinements:
+        head = refined_head(head, max_edge_m=max_edge_m, depth_m=depth_m)
     if hc.elastic_model != "built":
         head = with_elastic_model(head, ElasticModel(hc.elastic_model))
     young, poisson = hc.effective_material()

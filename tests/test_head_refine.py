@@ -181,3 +181,39 @@ def test_a_config_refines_along_the_cavity_and_needs_the_lip_bound_for_it(refine
     assert head_from_config(cfg).xml == head.xml  # made once, then read from the cache
     with pytest.raises(ConfigError, match=r"head.refine_depth_mm.*lip_max_edge_mm is 0"):
         with_overrides(default_config(), {"head.refine_depth_mm": 60})
+
+
+def test_a_config_refines_the_cavity_coarser_than_the_lips(refined, tmp_path, monkeypatch):
+    """``head.cavity_max_edge_mm``: the lips are refined at their edge, then the cavity at its own, so
+    that a coarser cavity leaves fewer elements than one edge for both; a cavity edge without a cavity
+    depth is refused, naming both keys."""
+    from mjxbite.config import ConfigError, default_config, with_overrides
+    from mjxbite.scene import head_from_config
+
+    monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
+    _, lips = refined
+    deep = {"head.lip_max_edge_mm": 1000 * MAX_EDGE_M, "head.refine_depth_mm": 60}
+    cfg = with_overrides(default_config(), {**deep, "head.cavity_max_edge_mm": 1500 * MAX_EDGE_M})
+    assert cfg.head.refinements(shipped=False) == ((MAX_EDGE_M, 0.0), (1.5 * MAX_EDGE_M, 0.060))
+    assert cfg.head.refinements(shipped=True) == ((1.5 * MAX_EDGE_M, 0.060),)
+    coarse = head_from_config(cfg)
+    assert (
+        lips.info["nvertex"]
+        < coarse.info["nvertex"]
+        < head_from_config(with_overrides(default_config(), deep)).info["nvertex"]
+    )
+    assert coarse.info["lip_refinement"]["max_edge_m"] == pytest.approx(1.5 * MAX_EDGE_M)
+    mesh = _mesh(coarse)
+    centres = mesh.vertices[mesh.tets].mean(axis=1)
+    lengths = np.linalg.norm(
+        np.diff(mesh.vertices[mesh.tets[:, TET_EDGES]], axis=-2)[..., 0, :], axis=-1
+    ).max(axis=1)
+    assert lengths[np.linalg.norm(centres, axis=1) < RADIUS_M].max() <= MAX_EDGE_M  # the lips as refined
+    behind = (
+        (centres[:, 0] < -0.04)
+        & (centres[:, 0] > -0.06)
+        & (np.linalg.norm(centres[:, 1:], axis=1) < RADIUS_M)
+    )
+    assert behind.any() and lengths[behind].max() <= 1.5 * MAX_EDGE_M
+    with pytest.raises(ConfigError, match=r"head.cavity_max_edge_mm.*refine_depth_mm is 0"):
+        with_overrides(default_config(), {"head.lip_max_edge_mm": 10, "head.cavity_max_edge_mm": 15})
