@@ -10,6 +10,7 @@
 #   bash benchmarks/device_session.sh install cache-in equiv ...   # call 2 (carry .wcall2, .wcache)
 #   bash benchmarks/device_session.sh full             # the 600-trajectory grid as one batch (FULL_WORLDS="0 300")
 #   bash benchmarks/device_session.sh cache-out        # the compiled Warp kernels, back in 15 MB pieces
+#   bash benchmarks/device_session.sh warm-bg ...      # compile WARM_CONFIG's kernels beside the next steps
 #   bash benchmarks/device_session.sh grid-a / grid-b / spread   # the grid twice: run-to-run spread
 #   bash benchmarks/device_session.sh panel            # the 12-bite panel on MuJoCo Warp and C MuJoCo
 #   PANEL_VARS="cg10:scene.iterations=10 ..." bash benchmarks/device_session.sh panel-var   # after panel
@@ -58,6 +59,12 @@ for step in "$@"; do
       if ls .wcache/wcache.part* >/dev/null 2>&1; then
         mkdir -p ~/.cache && cat .wcache/wcache.part* | tar -C ~/.cache -xzf - && du -sh ~/.cache/warp
       fi ;;
+    warm-bg)
+      # compile the kernels of WARM_CONFIG (default: the full grid, and with it the GPU tests' scenes) in the
+      # background on WARM_WORKERS threads while the next steps run: a later call on the warm machine finds them
+      nohup python3 -m mjxbite.warmup "${WARM_CONFIG:-sweeps/full_factorial.toml}" --workers "${WARM_WORKERS:-8}" \
+        > "$OUT/warm_bg.log" 2>&1 &
+      echo "warming ${WARM_CONFIG:-sweeps/full_factorial.toml} in the background (pid $!)" ;;
     cache-out)
       tar -C ~/.cache -czf - warp | split -b 15m -d - "$OUT/wcache.part" && ls -la "$OUT" | grep wcache ;;
     smoke)
