@@ -40,8 +40,8 @@ mkdir -p "$WORK/heads"
 for dir in "$@"; do mkdir -p "$WORK/heads/$(basename "$dir")" && cp "$dir"/head.{xml,json} "$WORK/heads/$(basename "$dir")/"; done
 tar -C "$WORK/heads" -cf - . | xz -9 -T2 > .wcall2/heads.tar.xz
 export WARP_CACHE_PATH="$WORK/wc/warp"
-# a head too big to compile for here (MuJoCo Warp's put_model needs ~16 nv^2 bytes) says so and compiles
-# on the device machine instead
+# a warmup that fails here (a head too big for this machine's memory: MuJoCo Warp's put_model needs ~16
+# nv^2 bytes) says so and the build goes on; those kernels then compile on the device machine
 warm() { python -m mjxbite.warmup "$@" --arch sm_90 | tail -1 || echo "not compiled here: $*"; }
 if [ "${CARRY_WARM:-1}" != 0 ]; then
   warm sweeps/full_factorial.toml
@@ -51,7 +51,7 @@ if [ "${CARRY_WARM:-1}" != 0 ]; then
   for dir in "$@"; do warm sweeps/three_bites.toml --set head.source="\"$(realpath "$dir")\""; done
 fi
 if [ -n "${CONV_SET:-}" ]; then
-  sets=(); IFS=+ read -ra kvs <<< "$CONV_SET"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done
+  source benchmarks/sets_of.sh && sets_of "$CONV_SET"
   for dir in assets/heads/reference "$@"; do
     warm sweeps/convergence.toml "${sets[@]}" --set head.source="\"$(realpath "$dir")\""
   done

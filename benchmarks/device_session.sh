@@ -37,8 +37,7 @@ PACK=${PACK:-}
 mkdir -p "$OUT"
 export PYTHONPATH=/tmp/site:$PWD
 
-# "KEY=VALUE[+KEY=VALUE]" -> the array sets=(--set KEY=VALUE ...)
-sets_of() { sets=(); local kvs kv; IFS=+ read -ra kvs <<< "$1"; for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done; }
+source "$(dirname "$0")/sets_of.sh"
 
 for step in "$@"; do
   case "$step" in
