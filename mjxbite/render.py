@@ -35,6 +35,7 @@ import numpy as np
 
 from mjxbite.cliargs import finite_float
 from mjxbite.errors import Error, handle_errors
+from mjxbite.presets import add_preset_argument
 from mjxbite.schema import Phase
 from mjxbite.types import Tier, values
 
@@ -608,6 +609,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--exit-depth", type=finite_float, default=10.0, help="exit depth, mm (default 10)")
     p.add_argument("--tier", choices=values(Tier), help="scene tier (default: the config's)")
     p.add_argument("--config", help="sweep config TOML (head, scene, timing); default: the built-in default")
+    add_preset_argument(p)
     p.add_argument("--dt", type=finite_float, help="timestep, s (default: the config's)")
     when = p.add_mutually_exclusive_group()
     when.add_argument("--time", type=finite_float, help="for .png: time of the frame, s")
@@ -662,7 +664,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     # Before anything imports mujoco: with a broken MUJOCO_GL, ``import mujoco`` itself fails.
     gl_backend(args.backend)
-    from mjxbite.config import load_config
+    from mjxbite.config import default_config, load_config
+    from mjxbite.presets import apply_preset
 
     style = RenderStyle(
         width=args.width,
@@ -678,7 +681,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         distance=args.distance,
     )
     kwargs = dict(
-        config=load_config(args.config) if args.config else None,
+        config=apply_preset(load_config(args.config) if args.config else default_config(), args.preset),
         tier=args.tier,
         dt=args.dt,
         style=style,

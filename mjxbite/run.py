@@ -20,6 +20,7 @@ import numpy as np
 
 from mjxbite.cliargs import finite_float, nonnegative_int
 from mjxbite.errors import handle_errors
+from mjxbite.presets import add_preset_argument
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 from mjxbite.types import EngineName, Tier, values
 
@@ -111,6 +112,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
     p.add_argument("--workers", type=nonnegative_int, help="CPU engine threads (default: the config's)")
     p.add_argument("--config", type=Path, help="sweep config whose head, scene and timing to use")
+    add_preset_argument(p)
     p.add_argument("--plot", type=Path, metavar="PATH.png", help="save the f_t trace with the phases shaded")
     p.add_argument(
         "--export-trajectory",
@@ -141,8 +143,9 @@ def export_bite(cfg: Any, params: np.ndarray, path: Path) -> tuple[Path, Path]:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from mjxbite.config import default_config, load_config
+    from mjxbite.presets import apply_preset
 
-    cfg = load_config(args.config) if args.config else default_config()
+    cfg = apply_preset(load_config(args.config) if args.config else default_config(), args.preset)
     res = simulate_bite(
         args.alpha,
         args.depth,

@@ -44,15 +44,12 @@ from mjxbite import __version__
 from mjxbite.cliargs import nonnegative_int
 from mjxbite.config import (
     SweepConfig,
-    default_config,
     expand_variants,
-    load_config,
-    parse_override,
     results_config_text,
     same_results_config,
-    with_overrides,
 )
 from mjxbite.errors import Error, handle_errors
+from mjxbite.presets import add_preset_argument, command_line_config
 from mjxbite.schema import PARAMETER_NAMES, Status
 from mjxbite.types import Batch, EngineName, values
 
@@ -967,6 +964,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="results file (default: results/<config name>.h5)")
     p.add_argument("--engine", choices=values(EngineName), help="default: the config's run.engine")
     p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
+    add_preset_argument(p)
     p.add_argument(
         "--set",
         action="append",
@@ -995,9 +993,7 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        cfg = load_config(args.config) if args.config is not None else default_config()
-        if args.set:
-            cfg = with_overrides(cfg, dict(parse_override(text) for text in args.set))
+        cfg = command_line_config(args.config, args.preset, args.set)
         configs = expand_variants(cfg)
         for sub in configs:
             out = args.out

@@ -152,6 +152,16 @@ class SpoonKind(enum.StrEnum):
     SOUP = "soup"  # an oval soup spoon: a 60 x 40 mm shell bowl, rounded rim, thin neck, handle
 
 
+class Fidelity(enum.StrEnum):
+    """How fine a soft head a sweep runs on (``mjxbite.presets.PRESETS``, ``docs/convergence.md``): each
+    step finer costs more and moves the soft-tissue forces less."""
+
+    PAPER = "paper"  # the paper's 342-vertex target (366 built): minutes on a laptop, for ranking bites
+    FAST = "fast"  # the shipped reference head, lips at 7 mm, cavity ~12 mm (3,944 vertices)
+    CONVERGED = "converged"  # the reference with its cavity refined to 9 mm (8,353 vertices)
+    REFERENCE = "reference"  # the cavity refined to 7 mm as well (12,878 vertices): the check of converged
+
+
 def values(choice: type[enum.StrEnum]) -> tuple[str, ...]:
     """The names a config key or a command-line flag accepts for ``choice``."""
     return tuple(member.value for member in choice)

@@ -148,15 +148,18 @@ def _parser() -> argparse.ArgumentParser:
         metavar="KEY=VALUE",
         help="override a config key as the sweep will (e.g. --set scene.iterations=200; repeatable)",
     )
+    from mjxbite.presets import add_preset_argument
+
+    add_preset_argument(p)
     return p
 
 
 @handle_errors
 def main(argv: list[str] | None = None) -> int:
-    from mjxbite.config import load_config, parse_override, with_overrides
+    from mjxbite.presets import command_line_config
 
     args = _parser().parse_args(argv)
-    cfg = with_overrides(load_config(args.config), dict(parse_override(text) for text in args.set))
+    cfg = command_line_config(args.config, args.preset, args.set)
     report = warmup(cfg, device=args.device, arch=args.arch, workers=args.workers)
     print(report.summary())
     return 0

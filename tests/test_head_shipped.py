@@ -4,22 +4,19 @@ the committed folder (no build, no cache) and steps cleanly."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
-from mjxbite.config import load_config
+from mjxbite.config import default_config
 from mjxbite.head.build import HeadOptions
 from mjxbite.head.shipped import SHIPPED_HEADS, shipped_head
 from mjxbite.head.tetra import MouthRefinement
+from mjxbite.presets import apply_preset
 from mjxbite.resources import shipped_head_dir
 from mjxbite.scene import head_from_config, scene_from_config
 from mjxbite.types import SkinningRule
-
-ROOT = Path(__file__).resolve().parents[1]
-REFERENCE_CONFIG = ROOT / "sweeps" / "force_reference.toml"
 
 
 @pytest.mark.parametrize("name", sorted(SHIPPED_HEADS))
@@ -57,7 +54,8 @@ def test_a_recipe_one_setting_off_is_not_shipped():
 
 @pytest.fixture(scope="module")
 def reference_cfg():
-    return load_config(REFERENCE_CONFIG)
+    """The shipped reference recipe as it is (the ``fast`` preset: no cavity refinement on top)."""
+    return apply_preset(default_config(), "fast")
 
 
 def test_the_reference_config_gets_the_committed_folder_without_a_build(reference_cfg, tmp_path, monkeypatch):
@@ -74,12 +72,10 @@ def test_the_reference_config_gets_the_committed_folder_without_a_build(referenc
 def test_the_reference_refined_into_the_cavity_is_the_committed_head_refined(
     reference_cfg, tmp_path, monkeypatch
 ):
-    """``head.refine_depth_mm`` on the reference recipe refines the committed folder (the same head on every
-    machine) instead of building the recipe again with fTetWild."""
-    from mjxbite.config import with_overrides
-
+    """The ``reference`` preset (the cavity refined as well) refines the committed folder (the same head on
+    every machine) instead of building the recipe again with fTetWild."""
     monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
-    head = head_from_config(with_overrides(reference_cfg, {"head.refine_depth_mm": 90}))
+    head = head_from_config(apply_preset(reference_cfg, "reference"))
     committed = json.loads((shipped_head_dir("reference") / "head.json").read_text())
     assert head.info["lip_refinement"]["from_vertices"] == committed["nvertex"]
     assert head.info["lip_refinement"]["depth_m"] == pytest.approx(0.09)

@@ -1,0 +1,132 @@
+"""Fidelity presets: the head and solver keys of a sweep, one registry entry per step of resolution.
+
+A sweep's grid and timing say which bites; a preset says how finely the head is resolved, and with it
+what the forces cost and how far they are from converged (``docs/convergence.md``, "Presets"). Applying
+one (``--preset`` on the command lines, :func:`apply_preset` in Python) writes its keys into the config,
+over the file's and under ``--set``: the stored config text lists them, so a result never depends on
+what a preset meant when it was read.
+
+The numbers below are the twelve-bite panel of ``sweeps/convergence.toml`` (quick timing, dt 1 ms, C
+MuJoCo, float64), summed: soft-tissue impulse against ``converged``, and world-steps per second on one
+thread of the 2-core CPU machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from mjxbite.config import (
+    ConfigError,
+    SweepConfig,
+    default_config,
+    load_config,
+    parse_override,
+    with_overrides,
+)
+from mjxbite.types import Fidelity, values
+
+__all__ = ["PRESETS", "Preset", "add_preset_argument", "apply_preset", "command_line_config"]
+
+
+@dataclass(frozen=True)
+class Preset:
+    """One fidelity: the config keys it sets and what it was measured to cost and to be off by."""
+
+    fidelity: Fidelity
+    summary: str  # one line: the head, its cost and its error, for --help and the docs
+    overrides: Mapping[str, Any] = field(default_factory=dict)
+
+
+#: What every preset sets, so that a preset replaces whatever head a config file names (a key left out
+#: would keep the file's value, and with it a head no preset describes).
+_PAPER_HEAD: dict[str, Any] = {
+    "head.source": "default",
+    "head.vertices": 342,
+    "head.mouth_vertices": 0,
+    "head.mouth_radius_mm": 75.0,
+    "head.lip_max_edge_mm": 0.0,
+    "head.refine_depth_mm": 0.0,
+    "head.cavity_max_edge_mm": 0.0,
+    "head.elastic_model": "built",
+    "head.skinning": "built",
+    "scene.timestep_s": 1e-3,
+    "scene.iterations": 50,
+}
+# The shipped reference recipe (assets/heads/reference): graded, tied by footprint, lips at 7 mm; a head
+# this fine needs CG's 200 iterations.
+_REFERENCE_HEAD: dict[str, Any] = {
+    **_PAPER_HEAD,
+    "head.vertices": 1600,
+    "head.mouth_vertices": 3000,
+    "head.lip_max_edge_mm": 7.0,
+    "head.elastic_model": "stvk",
+    "head.skinning": "footprint",
+    "scene.iterations": 200,
+}
+
+#: The presets, coarse to fine.
+PRESETS: Mapping[Fidelity, Preset] = MappingProxyType(
+    {
+        preset.fidelity: preset
+        for preset in (
+            Preset(
+                Fidelity.PAPER,
+                "the paper's 342-vertex head (366 built), CG 50: ~300 world-steps/s a CPU thread; soft-tissue "
+                "forces ~7x converged's, the bites ranked alike (Spearman 0.98): for ranking, not for newtons",
+                _PAPER_HEAD,
+            ),
+            Preset(
+                Fidelity.FAST,
+                "the shipped reference head (3,944 vertices; lips at 7 mm, cavity ~12 mm), StVK, CG 200: "
+                "~12 world-steps/s; soft impulse 32% above converged's, Spearman 0.97",
+                _REFERENCE_HEAD,
+            ),
+            Preset(
+                Fidelity.CONVERGED,
+                "the reference with its cavity refined to 9 mm (8,353 vertices): ~3 world-steps/s; soft "
+                "impulse 2.6% from reference's on the 8 panel bites run at both, Spearman 1.00",
+                {**_REFERENCE_HEAD, "head.refine_depth_mm": 90.0, "head.cavity_max_edge_mm": 9.0},
+            ),
+            Preset(
+                Fidelity.REFERENCE,
+                "the cavity refined to 7 mm too (12,878 vertices): ~1.5 world-steps/s; the check of converged",
+                {**_REFERENCE_HEAD, "head.refine_depth_mm": 90.0},
+            ),
+        )
+    }
+)
+
+
+def apply_preset(cfg: SweepConfig, name: str | None) -> SweepConfig:
+    """``cfg`` with the head and solver keys of the preset ``name`` (``Fidelity``); None: ``cfg`` as is."""
+    if name is None:
+        return cfg
+    if name not in values(Fidelity):
+        raise ConfigError(
+            f"unknown preset {name!r}: choose one of {', '.join(values(Fidelity))} (docs/convergence.md)",
+            key="preset",
+            source="<preset>",
+        )
+    return with_overrides(cfg, PRESETS[Fidelity(name)].overrides)
+
+
+def add_preset_argument(parser: argparse.ArgumentParser) -> None:
+    """``--preset NAME`` on a command line that reads a sweep config."""
+    parser.add_argument(
+        "--preset",
+        choices=values(Fidelity),
+        help="set the head and solver keys to a fidelity (applied over the config, under --set): "
+        + "; ".join(f"{fidelity}: {preset.summary.split(':')[0]}" for fidelity, preset in PRESETS.items()),
+    )
+
+
+def command_line_config(path: Path | str | None, preset: str | None, sets: Sequence[str] = ()) -> SweepConfig:
+    """The config a command line means: the file (None: the default sweep), then the preset, then each
+    ``--set KEY=VALUE``, so that a key given on the line wins over the preset's."""
+    cfg = apply_preset(load_config(path) if path is not None else default_config(), preset)
+    return with_overrides(cfg, dict(parse_override(text) for text in sets)) if sets else cfg
