@@ -26,11 +26,20 @@ from mjxbite.config import (
     default_config,
     load_config,
     parse_override,
+    parse_stored_config,
     with_overrides,
 )
 from mjxbite.types import Fidelity, values
 
-__all__ = ["PRESETS", "Preset", "add_preset_argument", "apply_preset", "command_line_config"]
+__all__ = [
+    "PRESETS",
+    "Preset",
+    "add_preset_argument",
+    "apply_preset",
+    "command_line_config",
+    "fidelity_line",
+    "fidelity_of",
+]
 
 
 @dataclass(frozen=True)
@@ -130,3 +139,37 @@ def command_line_config(path: Path | str | None, preset: str | None, sets: Seque
     ``--set KEY=VALUE``, so that a key given on the line wins over the preset's."""
     cfg = apply_preset(load_config(path) if path is not None else default_config(), preset)
     return with_overrides(cfg, dict(parse_override(text) for text in sets)) if sets else cfg
+
+
+def _keys(fidelity: Fidelity, section: str) -> dict[str, Any]:
+    return {k: v for k, v in PRESETS[fidelity].overrides.items() if k.startswith(section + ".")}
+
+
+def fidelity_of(cfg: SweepConfig) -> Fidelity | None:
+    """The preset whose head ``cfg`` has (every ``head.`` key equal; None: a head no preset describes)."""
+    return next((f for f in Fidelity if with_overrides(cfg, _keys(f, "head")) == cfg), None)
+
+
+def fidelity_line(config_text: str | None) -> str:
+    """One line for a report: which preset's head a results file's stored config has, what that head is
+    off by, and where its solver keys differ from the preset's."""
+    if not config_text:
+        return "unknown: the file stores no config"
+    try:
+        cfg = parse_stored_config(config_text)
+    except ConfigError as exc:
+        return f"unknown: the stored config does not load ({exc.problem})"
+    fidelity = fidelity_of(cfg)
+    if fidelity is None:
+        return (
+            "no preset's head: its soft-tissue forces are not measured against a converged head; compare "
+            "bites on it by rank (docs/convergence.md)"
+        )
+    differ = [
+        f"{key} {getattr(cfg.scene, key.split('.')[1])} (the preset's {value})"
+        for key, value in _keys(fidelity, "scene").items()
+        if getattr(cfg.scene, key.split(".")[1]) != value
+    ]
+    return f"{fidelity} preset: {PRESETS[fidelity].summary}" + (
+        f"; run at {', '.join(differ)}" if differ else ""
+    )

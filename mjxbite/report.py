@@ -31,6 +31,7 @@ from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 from mjxbite.cliargs import finite_float, positive_int
 from mjxbite.errors import handle_errors
+from mjxbite.presets import fidelity_line
 from mjxbite.ranking import TieSet, best_row, best_sets, describe  # noqa: E402
 from mjxbite.schema import PARAMETER_NAMES, Phase, Status  # noqa: E402
 
@@ -849,6 +850,7 @@ def _summary_lines(s: ReportSummary, attrs: dict[str, Any]) -> list[tuple[str, s
         ("engine", str(attrs.get("engine", "?"))),
         ("dt", f"{_fmt(dt)} s" if dt is not None else "?"),
         ("steps per trajectory", _fmt(attrs.get("nstep"))),
+        ("head", fidelity_line(attrs.get("config_text"))),
         ("trajectories", str(s.n_total)),
         ("status ok", str(s.n_ok)),
         ("unstable (warning / diverged / overflow)", str(s.n_unstable)),

@@ -7,10 +7,18 @@ from pathlib import Path
 
 import pytest
 
-from mjxbite.config import ConfigError, config_hash, default_config, load_config, parse_config
+from mjxbite.config import (
+    ConfigError,
+    config_hash,
+    default_config,
+    load_config,
+    parse_config,
+    results_config_text,
+    with_overrides,
+)
 from mjxbite.head.build import HeadOptions
 from mjxbite.head.shipped import shipped_head
-from mjxbite.presets import PRESETS, apply_preset, command_line_config
+from mjxbite.presets import PRESETS, apply_preset, command_line_config, fidelity_line, fidelity_of
 from mjxbite.types import Fidelity, SkinningRule, values
 
 SWEEPS = Path(__file__).resolve().parents[1] / "sweeps"
@@ -80,3 +88,18 @@ def test_the_commands_that_read_a_config_take_a_preset(command, capsys):
     with pytest.raises(SystemExit) as exc:
         module._parser().parse_args(["--preset", "fine"])
     assert exc.value.code == 2 and "invalid choice: 'fine'" in capsys.readouterr().err
+
+
+def test_a_report_line_names_the_preset_of_a_stored_config_and_where_its_solver_differs():
+    quick = fidelity_line(results_config_text(load_config(SWEEPS / "quick.toml")))
+    assert (
+        quick.startswith("paper preset: ") and "run at scene.timestep_s 0.002 (the preset's 0.001)" in quick
+    )
+    converged = fidelity_line(results_config_text(load_config(SWEEPS / "force_reference.toml")))
+    assert converged.startswith("converged preset: ") and "; run at" not in converged
+    other = with_overrides(default_config(), {"head.vertices": 700})
+    assert fidelity_of(other) is None and fidelity_line(results_config_text(other)).startswith(
+        "no preset's head"
+    )
+    assert fidelity_line("[sweep]\n").startswith("unknown: the stored config does not load (unknown key")
+    assert fidelity_line(None) == "unknown: the file stores no config"

@@ -296,6 +296,7 @@ def test_report_from_store_file(tmp_path):
     assert is_png_with_content(tmp_path / "rep" / "force_over_time.png")
     page = (tmp_path / "rep" / "index.html").read_text()
     assert "cpu" in page and "heatmap_entry_total.png" in page
+    assert "unknown: the stored config does not load" in page  # the head line: "[sweep]" is no config
 
     proc = subprocess.run(
         [
