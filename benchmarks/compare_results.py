@@ -22,6 +22,7 @@ COMPARED = (
     "peak_force_n",
     "total_force_n",
     "soft_impulse_n_s",
+    "soft_sustained_peak_force_n",
     "soft_robust_peak_force_n",
     "soft_peak_force_n",
     "bone_impulse_n_s",

@@ -37,6 +37,7 @@ import pandas as pd
 #: per-vertex ones that are expected to depend on the mesh.
 TABLE_METRICS = (
     "soft_impulse_n_s",
+    "soft_sustained_peak_force_n",
     "soft_robust_peak_force_n",
     "soft_peak_force_n",
     "bone_impulse_n_s",
@@ -178,6 +179,9 @@ def tables(args: argparse.Namespace) -> int:
         lines[0] += "; only the bites without bone contact in the reference run"
     common = sorted(common)
     for metric in args.metrics.split(","):
+        if metric not in frame.columns:  # a CSV of an older mjxbite, before the metric existed
+            lines += [f"### {metric}", "", "not in these CSVs", ""]
+            continue
         lines += [
             f"### {metric}",
             "",

@@ -1223,12 +1223,14 @@ OBJECTIVE_METRICS: dict[str, str] = {
     "soft_impulse_n_s": "ranks bites the same across meshes (Spearman 0.96-0.98), though its value is mesh-dependent",
     "bone_impulse_n_s": "bone contact converges with the mesh (within 1%)",
 }
-#: Metrics a constraint may bound: the objectives, the converged bone metrics, and the robust peak (it
-#: ranks bites to Spearman 0.83-0.93 only: a threshold on it is a guard, not a target).
+#: Metrics a constraint may bound: the objectives, the converged bone metrics, the sustained peak and the
+#: robust peak (it ranks bites to Spearman 0.83-0.93 only: a threshold on it is a guard, not a target).
 CONSTRAINT_METRICS: dict[str, str] = {
     **OBJECTIVE_METRICS,
     "bone_peak_force_n": "bone contact converges with the mesh",
     "bone_contact_s": "bone contact converges with the mesh",
+    "soft_sustained_peak_force_n": "converged with the mesh where the robust peak is not (docs/metrics.md); "
+    "the force ISO/TS 15066's quasi-static limits bound",
     "soft_robust_peak_force_n": "ranks bites to Spearman 0.83-0.93 across meshes only",
 }
 #: Metrics that must never steer an optimisation, and why (the error for them says so).

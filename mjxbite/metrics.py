@@ -15,12 +15,17 @@ import numpy as np
 from mjxbite.readout import REDUCED
 from mjxbite.schema import METRIC_NAMES, TRACE_FIELDS, Phase
 
-__all__ = ["ROBUST_WINDOW_S", "moving_mean", "step_traces", "trajectory_metrics"]
+__all__ = ["ROBUST_WINDOW_S", "SUSTAINED_WINDOW_S", "moving_mean", "step_traces", "trajectory_metrics"]
 
 #: Window of the robust peak: the summed soft-tissue force averaged over this long before its maximum
 #: is taken. Long enough that one vertex slipping off the spoon (a spike of a few steps) does not set the
 #: peak, short next to the jaw's closing (~1 s), so a real squeeze still does (docs/metrics.md).
 ROBUST_WINDOW_S = 0.05
+#: Window of the sustained peak: the shortest of 0.05 / 0.1 / 0.2 / 0.3 / 0.5 s whose peak converged with
+#: the mesh (the cavity refined from 9 to 7 mm: SUSTAINED_CONVERGENCE; the 50 ms peak moved -14..+18%,
+#: following ~0.1 s transients that one mesh makes and the other does not; docs/metrics.md). A force
+#: held this long is what ISO/TS 15066's quasi-static limits bound.
+SUSTAINED_WINDOW_S = 0.2
 
 
 def step_traces(reduced: np.ndarray, planned_tip_pos: np.ndarray, phase: np.ndarray) -> dict[str, np.ndarray]:
@@ -82,6 +87,7 @@ def trajectory_metrics(
         "summed_impulse_n_s": load.sum(axis=1) * dt,
         "soft_peak_force_n": soft.max(axis=1),
         "soft_robust_peak_force_n": moving_mean(soft, round(ROBUST_WINDOW_S / dt)).max(axis=1),
+        "soft_sustained_peak_force_n": moving_mean(soft, round(SUSTAINED_WINDOW_S / dt)).max(axis=1),
         "soft_impulse_n_s": soft.sum(axis=1) * dt,
         "bone_peak_force_n": bone.max(axis=1),
         "bone_impulse_n_s": bone.sum(axis=1) * dt,

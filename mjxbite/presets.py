@@ -1,7 +1,7 @@
 """Fidelity presets: the head and solver keys of a sweep, one registry entry per step of resolution.
 
 A sweep's grid and timing say which bites; a preset says how finely the head is resolved, and with it
-what the forces cost and how far they are from converged (``docs/convergence.md``, "Presets"). Applying
+what the forces cost and how far they are from converged (``docs/convergence.md``, "Presets, and the default"). Applying
 one (``--preset`` on the command lines, :func:`apply_preset` in Python) writes its keys into the config,
 over the file's and under ``--set``: the stored config text lists them, so a result never depends on
 what a preset meant when it was read.
@@ -86,19 +86,19 @@ PRESETS: Mapping[Fidelity, Preset] = MappingProxyType(
             Preset(
                 Fidelity.PAPER,
                 "the paper's 342-vertex head (366 built), CG 50: ~300 world-steps/s a CPU thread; soft-tissue "
-                "forces ~7x converged's, the bites ranked alike (Spearman 0.98): for ranking, not for newtons",
+                "forces ~7x converged's, the bites ranked alike: for ranking, not for newtons",
                 _PAPER_HEAD,
             ),
             Preset(
                 Fidelity.FAST,
                 "the shipped reference head (3,944 vertices; lips at 7 mm, cavity ~12 mm), StVK, CG 200: "
-                "~12 world-steps/s; soft impulse 32% above converged's, Spearman 0.97",
+                "~12 world-steps/s; soft impulse 32% above converged's (Spearman 0.97)",
                 _REFERENCE_HEAD,
             ),
             Preset(
                 Fidelity.CONVERGED,
                 "the reference with its cavity refined to 9 mm (8,353 vertices): ~3 world-steps/s; soft "
-                "impulse 2.6% from reference's on the 8 panel bites run at both, Spearman 1.00",
+                "impulse within 3.9% of reference's (Spearman 0.99): the cheapest head that converges",
                 {**_REFERENCE_HEAD, "head.refine_depth_mm": 90.0, "head.cavity_max_edge_mm": 9.0},
             ),
             Preset(

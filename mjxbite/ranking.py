@@ -36,7 +36,7 @@ __all__ = [
 #: The metrics the report and the sweep summary rank by, lowest first.
 HEADLINE_METRICS: tuple[str, ...] = (
     "soft_impulse_n_s",
-    "soft_robust_peak_force_n",
+    "soft_sustained_peak_force_n",
     "total_force_n",
     "peak_force_n",
 )

@@ -730,7 +730,7 @@ def write_report(
 #: Metric labels of the best-set table and the face maps.
 _BEST_SET_LABEL = {
     "soft_impulse_n_s": "soft-tissue impulse (N s): the summed force on the soft head over time",
-    "soft_robust_peak_force_n": "robust soft-tissue peak (N): summed force, 50 ms moving mean",
+    "soft_sustained_peak_force_n": "sustained soft-tissue peak (N): summed force, 200 ms moving mean",
     TOTAL: "the paper's total Σf_t (N): mean per contact point, engine- and mesh-dependent",
     PEAK: "the paper's peak max f_t (N): mean per contact point, engine- and mesh-dependent",
 }

@@ -77,6 +77,7 @@ METRIC_NAMES: tuple[str, ...] = (
     "summed_impulse_n_s",  # sum_t summed normal force * dt
     "soft_peak_force_n",  # max_t of the summed normal force on soft tissue
     "soft_robust_peak_force_n",  # max_t of its moving mean over ROBUST_WINDOW_S
+    "soft_sustained_peak_force_n",  # max_t of its moving mean over SUSTAINED_WINDOW_S
     "soft_impulse_n_s",
     "entry_soft_impulse_n_s",
     "closing_soft_impulse_n_s",

@@ -49,7 +49,7 @@ from mjxbite.config import (
     same_results_config,
 )
 from mjxbite.errors import Error, handle_errors
-from mjxbite.presets import add_preset_argument, command_line_config
+from mjxbite.presets import add_preset_argument, command_line_config, fidelity_line
 from mjxbite.schema import PARAMETER_NAMES, Status
 from mjxbite.types import Batch, EngineName, values
 
@@ -318,6 +318,8 @@ class SweepSummary:
     #: Headline metric -> its tied-best set (``mjxbite.ranking``): the best bites within the spread.
     ties: dict[str, Any] = field(default_factory=dict)
     tie_notes: list[str] = field(default_factory=list)  # metrics whose ties could not be marked, and why
+    #: Which preset's head the stored config has and what it is off by (``presets.fidelity_line``).
+    head: str = ""
 
     @property
     def steps_per_s(self) -> float:
@@ -681,6 +683,7 @@ def summarise(out: Path, engine: str, reason: str, n_done0: int, executed: _Exec
 
     frame = store_mod.load(out)
     ties, notes = best_sets(frame, engine)
+    head = fidelity_line(store_mod.load_attrs(out).get("config_text"))
     return SweepSummary(
         out=out,
         report_dir=None,
@@ -700,6 +703,7 @@ def summarise(out: Path, engine: str, reason: str, n_done0: int, executed: _Exec
         best_by_peak=best_row(frame, "peak_force_n"),
         ties=ties,
         tie_notes=notes,
+        head=head,
     )
 
 
@@ -729,6 +733,7 @@ def _print_summary(summary: SweepSummary, echo: Callable[[str], None]) -> None:
                 f"  of which kernel compile/load {summary.engine_compile_s:.1f} s, stepping "
                 f"{summary.engine_run_s:.1f} s ({summary.world_steps / summary.engine_run_s:,.0f} world-steps/s)"
             )
+    echo(f"head: {summary.head}")
     echo(f"best by total: {_best_text(summary.best_by_total)}")
     echo(f"best by peak:  {_best_text(summary.best_by_peak)}")
     for tie in summary.ties.values():

@@ -68,18 +68,25 @@ def test_the_reference_config_gets_the_committed_folder_without_a_build(referenc
     assert not list(tmp_path.rglob("*")), "a shipped recipe was built, reskinned or refined into the cache"
 
 
-@pytest.mark.benchmark  # refining 3,944 to 12,878 vertices: 1-3 min on a 2-core machine
-def test_the_reference_refined_into_the_cavity_is_the_committed_head_refined(
-    reference_cfg, tmp_path, monkeypatch
+@pytest.mark.benchmark  # refining 3,944 to 8,353 / 12,878 vertices: 0.5-3 min on a 2-core machine
+@pytest.mark.parametrize(
+    ("preset", "cavity_mm", "nvertex"), [("converged", 9.0, 8353), ("reference", 7.0, 12878)]
+)
+def test_the_finer_presets_are_the_committed_head_refined_into_the_cavity(
+    reference_cfg, preset, cavity_mm, nvertex, tmp_path, monkeypatch
 ):
-    """The ``reference`` preset (the cavity refined as well) refines the committed folder (the same head on
-    every machine) instead of building the recipe again with fTetWild."""
+    """The finer presets refine the committed folder (the same head on every machine: bisection is
+    deterministic, these are the vertex counts docs/convergence.md measured) instead of building the
+    recipe again with fTetWild."""
     monkeypatch.setenv("MJXBITE_CACHE", str(tmp_path))
-    head = head_from_config(apply_preset(reference_cfg, "reference"))
+    head = head_from_config(apply_preset(reference_cfg, preset))
     committed = json.loads((shipped_head_dir("reference") / "head.json").read_text())
-    assert head.info["lip_refinement"]["from_vertices"] == committed["nvertex"]
-    assert head.info["lip_refinement"]["depth_m"] == pytest.approx(0.09)
-    assert head.info["nvertex"] > 3 * committed["nvertex"]
+    refined = head.info["lip_refinement"]
+    assert refined["from_vertices"] == committed["nvertex"]
+    assert refined["depth_m"] == pytest.approx(0.09) and refined["max_edge_m"] == pytest.approx(
+        cavity_mm / 1000
+    )
+    assert head.info["nvertex"] == nvertex
     assert [p.name.split("-")[0] for p in (tmp_path / "heads").iterdir()] == [
         "refined"
     ]  # no build, no reskin

@@ -106,6 +106,7 @@ def test_quick_cli_runs_and_reports(tmp_path):
         "engine cpu" in res.stdout
         and "best by total: alpha " in res.stdout
         and "best by peak:  alpha " in res.stdout
+        and "head: paper preset: " in res.stdout  # what the forces are worth, said where they are read
     )
     assert "unstable: none" in res.stdout
     report = tmp_path / "tmp_report" / "index.html"
