@@ -21,10 +21,11 @@ __all__ = ["ROBUST_WINDOW_S", "SUSTAINED_WINDOW_S", "moving_mean", "step_traces"
 #: is taken. Long enough that one vertex slipping off the spoon (a spike of a few steps) does not set the
 #: peak, short next to the jaw's closing (~1 s), so a real squeeze still does (docs/metrics.md).
 ROBUST_WINDOW_S = 0.05
-#: Window of the sustained peak: the shortest of 0.05 / 0.1 / 0.2 / 0.3 / 0.5 s whose peak converged with
-#: the mesh (the cavity refined from 9 to 7 mm: SUSTAINED_CONVERGENCE; the 50 ms peak moved -14..+18%,
-#: following ~0.1 s transients that one mesh makes and the other does not; docs/metrics.md). A force
-#: held this long is what ISO/TS 15066's quasi-static limits bound.
+#: Window of the sustained peak: of 0.05 / 0.1 / 0.2 / 0.3 / 0.5 s, the one whose peak adds the least
+#: mesh dependence to the bite's own impulse as the cavity is refined 12 -> 9 -> 7 mm (at most 5.8 points
+#: bite by bite, where the 50 ms peak adds 16.8 following a ~0.1 s transient one mesh makes and the
+#: other does not; docs/metrics.md). A force held this long is what ISO/TS 15066's quasi-static limits
+#: bound.
 SUSTAINED_WINDOW_S = 0.2
 
 
