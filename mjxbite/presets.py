@@ -1,10 +1,10 @@
 """Fidelity presets: the head and solver keys of a sweep, one registry entry per step of resolution.
 
 A sweep's grid and timing say which bites; a preset says how finely the head is resolved, and with it
-what the forces cost and how far they are from converged (``docs/convergence.md``, "Presets, and the default"). Applying
-one (``--preset`` on the command lines, :func:`apply_preset` in Python) writes its keys into the config,
-over the file's and under ``--set``: the stored config text lists them, so a result never depends on
-what a preset meant when it was read.
+what the forces cost and how far they are from converged (``docs/convergence.md``, "Presets, and the
+default"). Applying one (``--preset`` on the command lines, :func:`apply_preset` in Python) writes its
+keys into the config, over the file's and under ``--set``: the stored config text lists them, so a
+result never depends on what a preset meant when it was read.
 
 The numbers below are the twelve-bite panel of ``sweeps/convergence.toml`` (quick timing, dt 1 ms, C
 MuJoCo, float64), summed: soft-tissue impulse against ``converged``, and world-steps per second on one
@@ -22,6 +22,7 @@ from typing import Any
 
 from mjxbite.config import (
     ConfigError,
+    HeadConfig,
     SweepConfig,
     default_config,
     load_config,
@@ -141,6 +142,20 @@ def command_line_config(path: Path | str | None, preset: str | None, sets: Seque
     return with_overrides(cfg, dict(parse_override(text) for text in sets)) if sets else cfg
 
 
+#: The head keys a preset leaves to the config: the tissue and the ties, not the mesh.
+_MATERIAL_KEYS = (
+    "young_pa",
+    "poisson",
+    "mass_kg",
+    "mass_distribution",
+    "material_convention",
+    "tendon_stiffness",
+    "tendon_damping",
+    "tendon_max_stretch_m",
+    "tendon_normalisation",
+)
+
+
 def _keys(fidelity: Fidelity, section: str) -> dict[str, Any]:
     return {k: v for k, v in PRESETS[fidelity].overrides.items() if k.startswith(section + ".")}
 
@@ -170,6 +185,15 @@ def fidelity_line(config_text: str | None) -> str:
         for key, value in _keys(fidelity, "scene").items()
         if getattr(cfg.scene, key.split(".")[1]) != value
     ]
-    return f"{fidelity} preset: {PRESETS[fidelity].summary}" + (
-        f"; run at {', '.join(differ)}" if differ else ""
-    )
+    # the presets' numbers were measured at the paper's material and the default tendons
+    material = [
+        f"head.{name} {getattr(cfg.head, name)}"
+        for name in _MATERIAL_KEYS
+        if getattr(cfg.head, name) != getattr(HeadConfig(), name)
+    ]
+    line = f"{fidelity} preset: {PRESETS[fidelity].summary}"
+    if differ:
+        line += f"; run at {', '.join(differ)}"
+    if material:
+        line += f"; its numbers were measured at the default material, not at {', '.join(material)}"
+    return line

@@ -101,5 +101,19 @@ def test_a_report_line_names_the_preset_of_a_stored_config_and_where_its_solver_
     assert fidelity_of(other) is None and fidelity_line(results_config_text(other)).startswith(
         "no preset's head"
     )
+    stiff = fidelity_line(results_config_text(with_overrides(default_config(), {"head.young_pa": 5e5})))
+    assert stiff.startswith("paper preset: ") and stiff.endswith("not at head.young_pa 500000.0")
     assert fidelity_line("[sweep]\n").startswith("unknown: the stored config does not load (unknown key")
     assert fidelity_line(None) == "unknown: the file stores no config"
+
+
+def test_every_head_key_is_a_preset_key_or_a_material_key():
+    # a new [head] key must be one or the other, or fidelity_line would call a head a preset's unseen
+    from dataclasses import fields
+
+    from mjxbite.config import HeadConfig
+    from mjxbite.presets import _MATERIAL_KEYS
+
+    mesh = {k.removeprefix("head.") for p in PRESETS.values() for k in p.overrides if k.startswith("head.")}
+    assert mesh.isdisjoint(_MATERIAL_KEYS)
+    assert mesh | set(_MATERIAL_KEYS) == {f.name for f in fields(HeadConfig)}
