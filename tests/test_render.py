@@ -84,6 +84,9 @@ def test_contact_spheres_appear_only_with_forces(settle_and_closing: render.Rend
 
 
 @pytest.mark.skipif(importlib.util.find_spec("imageio_ffmpeg") is None, reason=render.FFMPEG_HINT)
+# imageio starts ffmpeg by fork + exec; JAX, imported by an earlier test file in the same pytest worker,
+# warns on any fork (a fork that went on running Python could deadlock; one that execs at once cannot).
+@pytest.mark.filterwarnings("ignore:os.fork\\(\\) was called:RuntimeWarning")
 def test_mp4_is_written(backend: str, tmp_path) -> None:
     out = tmp_path / "bite.mp4"
     n = render.write_video(out, OPTIMUM, timing=SHORT, dt=DT, fps=4, style=RenderStyle(width=160, height=120))
