@@ -664,8 +664,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     # Before anything imports mujoco: with a broken MUJOCO_GL, ``import mujoco`` itself fails.
     gl_backend(args.backend)
-    from mjxbite.config import default_config, load_config
-    from mjxbite.presets import apply_preset
+    from mjxbite.presets import command_line_config
 
     style = RenderStyle(
         width=args.width,
@@ -681,7 +680,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         distance=args.distance,
     )
     kwargs = dict(
-        config=apply_preset(load_config(args.config) if args.config else default_config(), args.preset),
+        config=command_line_config(args.config, args.preset),
         tier=args.tier,
         dt=args.dt,
         style=style,

@@ -142,10 +142,9 @@ def export_bite(cfg: Any, params: np.ndarray, path: Path) -> tuple[Path, Path]:
 @handle_errors  # a user error (mjxbite.errors.Error) is one line "error: ..." and exit 2; a bug, a traceback
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    from mjxbite.config import default_config, load_config
-    from mjxbite.presets import apply_preset
+    from mjxbite.presets import command_line_config
 
-    cfg = apply_preset(load_config(args.config) if args.config else default_config(), args.preset)
+    cfg = command_line_config(args.config, args.preset)
     res = simulate_bite(
         args.alpha,
         args.depth,

@@ -125,22 +125,18 @@ def test_robust_peak_ignores_a_release_spike():
 
 def test_sustained_peak_averages_a_short_transient_with_the_hold_and_keeps_a_held_squeeze():
     # 10 N held for 0.6 s with a 0.1 s bump to 30 N in it (the kind of transient one mesh makes and a
-    # finer one does not, docs/metrics.md); then 25 N held for 0.3 s.
-    n = 600
-    sd = readout(n)
-    for t in range(0, 300):
-        put_contacts(sd, 0, t, [(30.0 if 125 <= t < 175 else 10.0, -0.02)])
+    # finer one does not, docs/metrics.md); then, in the first trace only, 25 N held for 0.3 s.
+    sd = readout(600, batch=2)
+    for b in (0, 1):
+        for t in range(0, 300):
+            put_contacts(sd, b, t, [(30.0 if 125 <= t < 175 else 10.0, -0.02)])
     for t in range(400, 550):
         put_contacts(sd, 0, t, [(25.0, -0.02)])
-    m = trajectory_metrics(traces_of(sd), DT, np.array([0]), 0.1, has_surface=False)
+    m = trajectory_metrics(traces_of(sd), DT, np.array([0, 0]), 0.1, has_surface=False)
     assert pytest.approx(100) == SUSTAINED_WINDOW_S / DT
     assert m["soft_robust_peak_force_n"][0] == pytest.approx(30.0)  # 50 ms fits inside the bump
     assert m["soft_sustained_peak_force_n"][0] == pytest.approx(25.0)  # the held squeeze, not the bump
-    bump_only = readout(n)
-    for t in range(0, 300):
-        put_contacts(bump_only, 0, t, [(30.0 if 125 <= t < 175 else 10.0, -0.02)])
-    m = trajectory_metrics(traces_of(bump_only), DT, np.array([0]), 0.1, has_surface=False)
-    assert m["soft_sustained_peak_force_n"][0] == pytest.approx(20.0)  # half bump, half hold
+    assert m["soft_sustained_peak_force_n"][1] == pytest.approx(20.0)  # bump only: half bump, half hold
 
 
 def test_lip_zone_by_contact_x():
