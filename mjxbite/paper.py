@@ -1,26 +1,34 @@
 """The paper's two studies, end to end: entry (alpha x d), then exit (beta x e) at the best entry.
 
-    python -m mjxbite.paper [--engine auto|cpu|warp] [--out-dir results/paper] [--exit-at best|paper]
+    python -m mjxbite.paper [--engine auto|cpu|warp] [--out-dir results/paper] [--exit-at best|soft|paper]
+                            [--preset NAME] [--set KEY=VALUE ...]
 
-Runs ``sweeps/paper_entry.toml``, picks the entry with the lowest total force among stable trajectories
-(the paper's procedure; ``--exit-at paper`` uses the paper's 90 deg / 70 mm instead), runs
-``sweeps/paper_exit.toml`` there, and prints the two tables of total and peak force that the paper's
-Figs. 5 and 6 show, next to the paper's numbers. Both sweeps stream to HDF5 and can be resumed.
+Runs ``sweeps/paper_entry.toml``, picks the entry with the lowest f_t total among stable trajectories
+(the paper's procedure; ``--exit-at soft`` picks the lowest soft-tissue impulse instead, ``--exit-at
+paper`` the paper's 90 deg / 70 mm), runs ``sweeps/paper_exit.toml`` there, and prints a table per
+metric: the paper's f_t total and peak (Figs. 5 and 6; they depend on the engine and the mesh), and the
+soft-tissue impulse, sustained peak and bone impulse that mean the same on every engine and mesh
+(docs/metrics.md), with the tied-best bites of each study and the paper's findings. ``--preset`` and
+``--set`` apply to both studies, as on ``python -m mjxbite.sweep`` (the exit study's entry is set after
+them). Both sweeps stream to HDF5 and can be resumed.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
 
-from mjxbite.config import load_config, with_overrides
+from mjxbite.config import SweepConfig, with_overrides
 from mjxbite.errors import handle_errors, one_line
-from mjxbite.sweep import run_sweep
+from mjxbite.presets import add_preset_argument, add_set_argument, command_line_config
+from mjxbite.ranking import best_row, describe
+from mjxbite.sweep import SweepSummary, run_sweep
 
-__all__ = ["PAPER_FINDINGS", "main", "run_paper", "study_tables"]
+__all__ = ["EXIT_AT", "PAPER_FINDINGS", "TABLE_METRICS", "main", "run_paper", "study_tables"]
 
 SWEEPS = Path(__file__).resolve().parents[1] / "sweeps"
 
@@ -32,18 +40,35 @@ PAPER_FINDINGS = {
     "exit trend": "peak rises with exit depth e; beta near 90 lowest",
 }
 
+#: One table per metric, the paper's f_t first (docs/metrics.md says what each depends on).
+TABLE_METRICS = (
+    "total_force_n",
+    "peak_force_n",
+    "soft_impulse_n_s",
+    "soft_sustained_peak_force_n",
+    "bone_impulse_n_s",
+)
+
+#: ``--exit-at`` -> the entry metric whose lowest value picks the exit study's entry (None: the paper's).
+EXIT_AT: dict[str, str | None] = {"best": "total_force_n", "soft": "soft_impulse_n_s", "paper": None}
+PAPER_ENTRY = (90.0, 70.0)
+
 
 def study_tables(frame: pd.DataFrame, rows: str, cols: str) -> dict[str, pd.DataFrame]:
-    """Total and peak force as ``rows`` x ``cols`` tables (stable trajectories only; NaN elsewhere)."""
+    """A ``rows`` x ``cols`` table of each of ``TABLE_METRICS`` the frame has (stable trajectories only,
+    NaN elsewhere; where several bites share a cell, their lowest value)."""
     ok = frame[frame["status"] == "ok"]
     return {
         metric: ok.pivot_table(index=rows, columns=cols, values=metric, aggfunc="min")
-        for metric in ("total_force_n", "peak_force_n")
+        for metric in TABLE_METRICS
+        if metric in frame.columns
     }
 
 
-def _markdown(title: str, tables: dict[str, pd.DataFrame]) -> str:
-    parts = [f"## {title}"]
+def _markdown(title: str, tables: dict[str, pd.DataFrame], summary: SweepSummary) -> str:
+    parts = [f"## {title}", "", f"head: {summary.head}", ""]
+    parts += [f"- best by {describe(tie)}" for tie in summary.ties.values()]
+    parts += [f"- {note}" for note in summary.tie_notes]
     for metric, table in tables.items():
         parts.append(f"\n{metric} (rows {table.index.name}, columns {table.columns.name})\n\n```")
         parts.append(table.round(2).to_string())
@@ -51,14 +76,32 @@ def _markdown(title: str, tables: dict[str, pd.DataFrame]) -> str:
     return "\n".join(parts) + "\n"
 
 
+def _exit_entry(entry_frame: pd.DataFrame, exit_at: str) -> tuple[float, float]:
+    metric = EXIT_AT[exit_at]
+    best = best_row(entry_frame, metric) if metric is not None else None
+    return (best["entry_angle_deg"], best["insertion_depth_mm"]) if best is not None else PAPER_ENTRY
+
+
 def run_paper(
-    out_dir: Path, *, engine: str | None = None, exit_at: str = "best", resume: bool = False
+    out_dir: Path,
+    *,
+    engine: str | None = None,
+    exit_at: str = "best",
+    resume: bool = False,
+    preset: str | None = None,
+    sets: Sequence[str] = (),
 ) -> str:
-    """Run both studies into ``out_dir`` and return the Markdown tables (also written to tables.md)."""
+    """Run both studies into ``out_dir`` and return the Markdown tables (also written to tables.md).
+
+    ``preset`` and ``sets`` (``KEY=VALUE``) apply to both studies' configs; both are checked before the
+    entry study starts, so a typo costs nothing."""
     from mjxbite.store import load
 
+    if exit_at not in EXIT_AT:
+        raise ValueError(f"exit_at {exit_at!r}: choose one of {', '.join(EXIT_AT)}")
+    entry_cfg = command_line_config(SWEEPS / "paper_entry.toml", preset, sets)
+    exit_base: SweepConfig = command_line_config(SWEEPS / "paper_exit.toml", preset, sets)
     out_dir.mkdir(parents=True, exist_ok=True)
-    entry_cfg = load_config(SWEEPS / "paper_entry.toml")
     entry = run_sweep(
         entry_cfg,
         out_dir / "paper_entry.h5",
@@ -67,13 +110,9 @@ def run_paper(
         report_dir=out_dir / "entry_report",
     )
     entry_frame = load(entry.out)
-    if exit_at == "best" and entry.best_by_total is not None:
-        alpha, depth = entry.best_by_total["entry_angle_deg"], entry.best_by_total["insertion_depth_mm"]
-    else:
-        alpha, depth = 90.0, 70.0
+    alpha, depth = _exit_entry(entry_frame, exit_at)
     exit_cfg = with_overrides(
-        load_config(SWEEPS / "paper_exit.toml"),
-        {"grid.entry_angle_deg": [alpha], "grid.insertion_depth_mm": [depth]},
+        exit_base, {"grid.entry_angle_deg": [alpha], "grid.insertion_depth_mm": [depth]}
     )
     exit_ = run_sweep(
         exit_cfg, out_dir / "paper_exit.h5", engine=engine, resume=resume, report_dir=out_dir / "exit_report"
@@ -82,13 +121,19 @@ def run_paper(
     text = "\n".join(
         [
             "# The paper's two studies, reproduced",
+            "",
+            "f_t's total and peak are the paper's metrics: they change with the engine and the mesh. The "
+            "soft-tissue impulse and sustained peak mean the same on every engine and mesh (docs/metrics.md).",
+            "",
             _markdown(
                 "Entry study (paper Fig. 5)",
                 study_tables(entry_frame, "entry_angle_deg", "insertion_depth_mm"),
+                entry,
             ),
             _markdown(
                 f"Exit study at alpha {alpha:g} deg, d {depth:g} mm (paper Fig. 6)",
                 study_tables(exit_frame, "exit_angle_deg", "exit_depth_mm"),
+                exit_,
             ),
             "## The paper reports",
             *[f"- {k}: {v}" for k, v in PAPER_FINDINGS.items()],
@@ -108,11 +153,27 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--engine", default=None, help="auto | cpu | mjx | warp (default: the configs')")
     parser.add_argument("--out-dir", type=Path, default=Path("results/paper"))
-    parser.add_argument("--exit-at", choices=["best", "paper"], default="best")
+    parser.add_argument(
+        "--exit-at",
+        choices=list(EXIT_AT),
+        default="best",
+        help="the exit study's entry: best (lowest f_t total, the paper's procedure), soft (lowest "
+        "soft-tissue impulse) or paper (90 deg, 70 mm)",
+    )
     parser.add_argument("--resume", action="store_true")
+    add_preset_argument(parser)
+    add_set_argument(parser)
     args = parser.parse_args(argv)
     try:
-        print(run_paper(args.out_dir, engine=args.engine, exit_at=args.exit_at, resume=args.resume))
+        text = run_paper(
+            args.out_dir,
+            engine=args.engine,
+            exit_at=args.exit_at,
+            resume=args.resume,
+            preset=args.preset,
+            sets=args.set,
+        )
+        print(text)
     except OSError as exc:  # e.g. --out-dir not writable
         print(f"error: {one_line(exc)}", file=sys.stderr)
         return 2

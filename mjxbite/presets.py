@@ -36,6 +36,7 @@ __all__ = [
     "PRESETS",
     "Preset",
     "add_preset_argument",
+    "add_set_argument",
     "apply_preset",
     "command_line_config",
     "fidelity_line",
@@ -132,6 +133,18 @@ def add_preset_argument(parser: argparse.ArgumentParser) -> None:
         choices=values(Fidelity),
         help="set the head and solver keys to a fidelity (applied over the config, under --set): "
         + "; ".join(f"{fidelity}: {preset.summary.split(':')[0]}" for fidelity, preset in PRESETS.items()),
+    )
+
+
+def add_set_argument(parser: argparse.ArgumentParser) -> None:
+    """``--set KEY=VALUE`` (repeatable) on a command line that reads a sweep config."""
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a config key, e.g. --set scene.iterations=25 (repeatable; TOML values; wins over "
+        "--preset)",
     )
 
 

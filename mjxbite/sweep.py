@@ -49,7 +49,7 @@ from mjxbite.config import (
     same_results_config,
 )
 from mjxbite.errors import Error, handle_errors
-from mjxbite.presets import add_preset_argument, command_line_config, fidelity_line
+from mjxbite.presets import add_preset_argument, add_set_argument, command_line_config, fidelity_line
 from mjxbite.schema import PARAMETER_NAMES, Status
 from mjxbite.types import Batch, EngineName, values
 
@@ -970,13 +970,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--engine", choices=values(EngineName), help="default: the config's run.engine")
     p.add_argument("--strict-engine", action="store_true", help="fail instead of falling back to cpu")
     add_preset_argument(p)
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a config key, e.g. --set scene.iterations=25 (repeatable; TOML values)",
-    )
+    add_set_argument(p)
     p.add_argument(
         "--batch", type=nonnegative_int, metavar="N", help="trajectories per batch (0 = all; default: config)"
     )

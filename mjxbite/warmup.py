@@ -141,16 +141,10 @@ def _parser() -> argparse.ArgumentParser:
         "--arch", type=parse_arch, help="compile ahead of time for this CUDA architecture (sm_90: H100/H200)"
     )
     p.add_argument("--workers", type=int, metavar="N", help="compile threads (default: cores, at most 16)")
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a config key as the sweep will (e.g. --set scene.iterations=200; repeatable)",
-    )
-    from mjxbite.presets import add_preset_argument
+    from mjxbite.presets import add_preset_argument, add_set_argument
 
     add_preset_argument(p)
+    add_set_argument(p)
     return p
 
 
