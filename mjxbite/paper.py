@@ -144,26 +144,30 @@ def run_paper(
     return text
 
 
-@handle_errors  # a user error (mjxbite.errors.Error) is one line "error: ..." and exit 2; a bug, a traceback
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
         prog="python -m mjxbite.paper",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--engine", default=None, help="auto | cpu | mjx | warp (default: the configs')")
-    parser.add_argument("--out-dir", type=Path, default=Path("results/paper"))
-    parser.add_argument(
+    p.add_argument("--engine", default=None, help="auto | cpu | mjx | warp (default: the configs')")
+    p.add_argument("--out-dir", type=Path, default=Path("results/paper"))
+    p.add_argument(
         "--exit-at",
         choices=list(EXIT_AT),
         default="best",
         help="the exit study's entry: best (lowest f_t total, the paper's procedure), soft (lowest "
         "soft-tissue impulse) or paper (90 deg, 70 mm)",
     )
-    parser.add_argument("--resume", action="store_true")
-    add_preset_argument(parser)
-    add_set_argument(parser)
-    args = parser.parse_args(argv)
+    p.add_argument("--resume", action="store_true")
+    add_preset_argument(p)
+    add_set_argument(p)
+    return p
+
+
+@handle_errors  # a user error (mjxbite.errors.Error) is one line "error: ..." and exit 2; a bug, a traceback
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
     try:
         text = run_paper(
             args.out_dir,

@@ -35,7 +35,7 @@ import numpy as np
 
 from mjxbite.cliargs import finite_float
 from mjxbite.errors import Error, handle_errors
-from mjxbite.presets import add_preset_argument
+from mjxbite.presets import add_preset_argument, add_set_argument
 from mjxbite.schema import Phase
 from mjxbite.types import Tier, values
 
@@ -610,6 +610,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--tier", choices=values(Tier), help="scene tier (default: the config's)")
     p.add_argument("--config", help="sweep config TOML (head, scene, timing); default: the built-in default")
     add_preset_argument(p)
+    add_set_argument(p)
     p.add_argument("--dt", type=finite_float, help="timestep, s (default: the config's)")
     when = p.add_mutually_exclusive_group()
     when.add_argument("--time", type=finite_float, help="for .png: time of the frame, s")
@@ -680,7 +681,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         distance=args.distance,
     )
     kwargs = dict(
-        config=command_line_config(args.config, args.preset),
+        config=command_line_config(args.config, args.preset, args.set),
         tier=args.tier,
         dt=args.dt,
         style=style,

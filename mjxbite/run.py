@@ -20,7 +20,7 @@ import numpy as np
 
 from mjxbite.cliargs import finite_float, nonnegative_int
 from mjxbite.errors import handle_errors
-from mjxbite.presets import add_preset_argument
+from mjxbite.presets import add_preset_argument, add_set_argument
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 from mjxbite.types import EngineName, Tier, values
 
@@ -113,6 +113,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=nonnegative_int, help="CPU engine threads (default: the config's)")
     p.add_argument("--config", type=Path, help="sweep config whose head, scene and timing to use")
     add_preset_argument(p)
+    add_set_argument(p)
     p.add_argument("--plot", type=Path, metavar="PATH.png", help="save the f_t trace with the phases shaded")
     p.add_argument(
         "--export-trajectory",
@@ -144,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from mjxbite.presets import command_line_config
 
-    cfg = command_line_config(args.config, args.preset)
+    cfg = command_line_config(args.config, args.preset, args.set)
     res = simulate_bite(
         args.alpha,
         args.depth,

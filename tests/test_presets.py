@@ -80,14 +80,19 @@ def test_every_fidelity_has_a_preset_coarse_to_fine():
     assert vertices == sorted(vertices)
 
 
-@pytest.mark.parametrize("command", ["sweep", "run", "render", "warmup"])
-def test_the_commands_that_read_a_config_take_a_preset(command, capsys):
+@pytest.mark.parametrize("command", ["sweep", "run", "render", "warmup", "paper"])
+def test_the_commands_that_read_a_config_take_a_preset_and_sets(command, capsys):
     import importlib
 
-    module = importlib.import_module(f"mjxbite.{command}")
+    parser = importlib.import_module(f"mjxbite.{command}")._parser()
     with pytest.raises(SystemExit) as exc:
-        module._parser().parse_args(["--preset", "fine"])
+        parser.parse_args(["--preset", "fine"])
     assert exc.value.code == 2 and "invalid choice: 'fine'" in capsys.readouterr().err
+    required = {"run": ["--alpha", "90", "--depth", "70", "--beta", "90", "--exit-depth", "10"]}
+    positional = {"warmup": ["x.toml"], "render": ["--out", "x.png"]}
+    argv = [*required.get(command, []), *positional.get(command, []), "--preset", "fast"]
+    args = parser.parse_args([*argv, "--set", "scene.iterations=25", "--set", "run.workers=1"])
+    assert args.preset == "fast" and args.set == ["scene.iterations=25", "run.workers=1"]
 
 
 def test_a_report_line_names_the_preset_of_a_stored_config_and_where_its_solver_differs():
