@@ -82,6 +82,8 @@ class TieSet:
     tied: tuple  # frame index labels within the spread of the best, best first, then by value
     n_ranked: int  # ok bites with a finite value
     fit_for_ranking: bool
+    #: The best bite's (alpha, d, beta, e) where the frame has them, for a line a person reads.
+    best_parameters: tuple[float, ...] = ()
 
     @property
     def share_tied(self) -> float:
@@ -120,14 +122,17 @@ def tied_best(
     # A bite ties when the best could be it within the spread of either value.
     within = vals <= best + spread_rel * np.maximum(np.abs(vals), abs(best))
     tied = tuple(labels[i] for i in order if within[i])
+    best_label = labels[order[0]]
+    parameters = PARAMETER_NAMES if set(PARAMETER_NAMES) <= set(frame.columns) else ()
     return TieSet(
         metric=metric,
         spread_rel=float(spread_rel),
-        best_label=labels[order[0]],
+        best_label=best_label,
         best_value=best,
         tied=tied,
         n_ranked=int(mask.sum()),
         fit_for_ranking=len(tied) / int(mask.sum()) <= UNFIT_SHARE,
+        best_parameters=tuple(float(frame.at[best_label, name]) for name in parameters),
     )
 
 
@@ -209,7 +214,6 @@ def describe(tie: TieSet) -> str:
     verdict = "" if tie.fit_for_ranking else "; unfit for ranking (its spread ties most of the grid)"
     others = len(tie.tied) - 1
     ties = f"tied with {others} other bite{'s' * (others != 1)}" if others else "no tie"
-    return (
-        f"{tie.metric} {tie.best_value:.4g} at trajectory {tie.best_label} "
-        f"({ties} within {tie.spread_rel:.1%}{verdict})"
-    )
+    bite = "/".join(f"{value:g}" for value in tie.best_parameters)
+    where = f"{bite} (trajectory {tie.best_label})" if bite else f"trajectory {tie.best_label}"
+    return f"{tie.metric} {tie.best_value:.4g} at {where} ({ties} within {tie.spread_rel:.1%}{verdict})"

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from mjxbite.ranking import UNFIT_SHARE, best_sets, run_to_run_spread, spread_for, tied_best
+from mjxbite.ranking import UNFIT_SHARE, best_sets, describe, run_to_run_spread, spread_for, tied_best
 
 
 def frame_of(values: list[float], status: list[str] | None = None) -> pd.DataFrame:
@@ -28,6 +28,18 @@ def test_bites_within_the_spread_tie_with_the_best():
     assert tie.n_ranked == 4 and tie.fit_for_ranking
     exact = tied_best(frame, "soft_impulse_n_s", 0.0, ok)
     assert exact.tied == (1,)
+
+
+def test_the_line_names_the_best_bite_by_its_parameters():
+    frame = frame_of([10.4, 10.0, 13.0, 14.0])
+    tie = tied_best(frame, "soft_impulse_n_s", 0.05, np.ones(4, bool))
+    assert describe(tie) == "soft_impulse_n_s 10 at trajectory 1 (tied with 1 other bite within 5.0%)"
+    frame = frame.assign(
+        entry_angle_deg=90.0, insertion_depth_mm=[50.0, 60.0, 70.0, 80.0], exit_angle_deg=90.0
+    )
+    frame["exit_depth_mm"] = 0.0
+    tie = tied_best(frame, "soft_impulse_n_s", 0.0, np.ones(4, bool))
+    assert describe(tie) == "soft_impulse_n_s 10 at 90/60/90/0 (trajectory 1) (no tie within 0.0%)"
 
 
 def test_a_metric_whose_spread_ties_most_of_the_grid_is_unfit():
