@@ -1,16 +1,20 @@
-"""Issue 18 items 3 and 4 (GPU; not run on the 2-core CPU): the optimiser against the 600-point grid,
-median over 5 seeds, and the robustness of the population's bite on held-out heads.
+"""Issue 18 items 3 and 4: the optimiser against the 600-point grid, median over 5 seeds, and the
+robustness of the population's bite on held-out heads.
 
+    python -m mjxbite.sweep sweeps/full_factorial.toml --engine warp --out results/full_factorial.h5
     python benchmarks/optimise_vs_grid.py grid --engine warp --grid results/full_factorial.h5
     python benchmarks/optimise_vs_grid.py robustness --engine warp
 
-``grid``: runs sweeps/optimise_default.toml with optimize.seed 0..4 (results/optimise_default_s<k>.h5)
-and prints, per seed, the evaluations and wall time it took to reach the grid's best soft-tissue
-impulse without bone contact (within the run-to-run spread, 0.51 %: the p95 of
-results/run_to_run_warp_h100.txt), and the median. ``robustness``: optimises over the population of
-sweeps/optimise_population.toml minus its last two procedural heads and over the default head alone,
-then simulates both best bites on the two held-out heads and prints the table (soft-tissue impulse
-and bone contact per head).
+``grid``: runs sweeps/optimise_default.toml with optimize.seed 0..4 (``--out-dir``/optimise_default_s<k>.h5)
+on the grid's engine, and prints, per seed, the evaluations and wall time it took to reach the grid's best
+soft-tissue impulse without bone contact (within the engine's run-to-run spread, ``ranking.spread_for``:
+0 on C MuJoCo, 0.51 % on MuJoCo Warp), and the median; ``--plot`` draws best-so-far against evaluations.
+``--set KEY=VALUE`` changes the optimiser's sweep keys as the grid's sweep was changed (the grid file must
+have been run with the same [head], [scene] and [timing], or the comparison stops with the key that
+differs): e.g. the quick timing at dt 2 ms on C MuJoCo, docs/optimisation.md. ``robustness``: optimises
+over the population of sweeps/optimise_population.toml minus its last two procedural heads and over the
+default head alone, then simulates both best bites on the two held-out heads and prints the table
+(soft-tissue impulse and bone contact per head).
 """
 
 from __future__ import annotations
@@ -18,47 +22,109 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
 from mjxbite import store
-from mjxbite.config import load_optimisation_config
+from mjxbite.config import (
+    OptimisationConfig,
+    load_optimisation_config,
+    parse_override,
+    parse_stored_config,
+    with_overrides,
+)
 from mjxbite.optimize import run_optimisation
 from mjxbite.optimize.run import _simulate_generation
 from mjxbite.population import build_population
+from mjxbite.ranking import spread_for
 from mjxbite.schema import PARAMETER_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
-SPREAD = 0.0051
+OBJECTIVE = "soft_impulse_n_s"
 
 
-def _grid_best(path: Path) -> float:
+def _optimiser_config(sets: Sequence[str]) -> OptimisationConfig:
+    base = load_optimisation_config(ROOT / "sweeps" / "optimise_default.toml")
+    overrides = dict(parse_override(text) for text in sets)
+    return dataclasses.replace(base, sweep=with_overrides(base.sweep, overrides)) if overrides else base
+
+
+def _grid_best(path: Path, cfg: OptimisationConfig, engine: str) -> tuple[float, str, float]:
+    """The grid's lowest soft impulse without bone contact, its bite, and the spread that ties with it."""
+    attrs = store.load_attrs(path)
+    stored = parse_stored_config(attrs["config_text"])
+    for section in ("head", "scene", "timing"):
+        for key, value in dataclasses.asdict(getattr(cfg.sweep, section)).items():
+            if dataclasses.asdict(getattr(stored, section))[key] != value:
+                raise SystemExit(
+                    f"error: {path} ran {section}.{key} = {dataclasses.asdict(getattr(stored, section))[key]!r}, "
+                    f"the optimiser {value!r}: pass --set {section}.{key}=... as the grid's sweep had it"
+                )
+    grid_engine = str(attrs["engine"]).split(":")[0]
+    if grid_engine != engine:
+        raise SystemExit(f"error: {path} ran on engine {grid_engine}: pass --engine {grid_engine}")
     frame = store.load(path)
     ok = frame[(frame["status"] == "ok") & (frame["bone_impulse_n_s"] <= 0)]
-    return float(ok["soft_impulse_n_s"].min())
+    row = ok.loc[ok[OBJECTIVE].idxmin()]
+    bite = "/".join(f"{row[name]:g}" for name in PARAMETER_NAMES)
+    return float(row[OBJECTIVE]), bite, spread_for(engine, OBJECTIVE)
 
 
-def grid(engine: str, grid_file: Path, seeds: int) -> None:
-    best = _grid_best(grid_file)
-    base = load_optimisation_config(ROOT / "sweeps" / "optimise_default.toml")
-    rows = []
+def _plot(curves: dict[int, np.ndarray], best: float, spread: float, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    for seed, curve in curves.items():
+        ax.step(np.arange(1, len(curve) + 1), curve, where="post", label=f"seed {seed}")
+    ax.axhline(best, color="k", ls="--", lw=1, label="the 600-point grid's best")
+    if spread > 0:
+        ax.axhspan(best, best * (1 + spread), color="k", alpha=0.1, label="within the run-to-run spread")
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel(f"best so far: {OBJECTIVE} (N s), no bone contact")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def grid(
+    engine: str, grid_file: Path, seeds: int, sets: Sequence[str], out_dir: Path, plot: Path | None
+) -> None:
+    base = _optimiser_config(sets)
+    best, bite, spread = _grid_best(grid_file, base, engine)
+    rows, curves = [], {}
     for seed in range(seeds):
         cfg = dataclasses.replace(base, optimize=dataclasses.replace(base.optimize, seed=seed))
-        out = ROOT / "results" / f"optimise_default_s{seed}.h5"
+        out = out_dir / f"optimise_default_s{seed}.h5"
         t0 = time.perf_counter()
-        run_optimisation(cfg, out, force=True, engine=engine, progress=False, report=False)
+        summary = run_optimisation(cfg, out, force=True, engine=engine, progress=False, report=False)
         wall = time.perf_counter() - t0
         cand = store.load_candidates(out)
-        hit = np.flatnonzero(cand["best_so_far"].to_numpy() <= best * (1 + SPREAD))
-        rows.append((seed, hit[0] + 1 if len(hit) else np.inf, float(cand["best_so_far"].iloc[-1]), wall))
-    print(f"grid best soft_impulse_n_s (no bone contact): {best:.4g}")
-    print(
-        "| seed | evaluations to the grid's best | best after 144 | vs grid | wall s |\n|---|---|---|---|---|"
-    )
-    for seed, n, value, wall in rows:
-        print(f"| {seed} | {n} | {value:.4g} | {100 * (value / best - 1):+.2f} % | {wall:.0f} |")
-    print(f"median: {np.median([r[1] for r in rows])} evaluations, {np.median([r[3] for r in rows]):.0f} s")
+        curves[seed] = cand["best_so_far"].to_numpy()
+        hit = np.flatnonzero(curves[seed] <= best * (1 + spread))
+        found = summary.best or {}
+        found_bite = "/".join(f"{found[name]:.1f}" for name in PARAMETER_NAMES) if found else "none"
+        rows.append((seed, hit[0] + 1 if len(hit) else np.inf, float(curves[seed][-1]), found_bite, wall))
+        print(
+            f"seed {seed}: {len(cand)} evaluations in {wall:.0f} s, best {curves[seed][-1]:.4g} at {found_bite}"
+        )
+    n = len(curves[0])
+    print(f"grid best {OBJECTIVE} (no bone contact): {best:.4g} at {bite}; tie within {spread:.2%}")
+    print(f"| seed | evaluations to the grid's best | best after {n} | at | vs grid | wall s |")
+    print("|---|---|---|---|---|---|")
+    for seed, hits, value, found_bite, wall in rows:
+        print(
+            f"| {seed} | {hits} | {value:.4g} | {found_bite} | {100 * (value / best - 1):+.2f} % | {wall:.0f} |"
+        )
+    print(f"median: {np.median([r[1] for r in rows])} evaluations, {np.median([r[4] for r in rows]):.0f} s")
+    if plot is not None:
+        _plot(curves, best, spread, plot)
+        print(f"wrote {plot}")
 
 
 def robustness(engine: str) -> None:
@@ -94,14 +160,19 @@ def robustness(engine: str) -> None:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("study", choices=("grid", "robustness"))
-    p.add_argument("--engine", default="auto")
+    p.add_argument("--engine", default="auto", help="grid: the grid file's engine (cpu, warp, mjx)")
     p.add_argument(
         "--grid", type=Path, default=ROOT / "results" / "full_factorial.h5", help="the grid's results"
     )
     p.add_argument("--seeds", type=int, default=5)
+    p.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="grid: as on the grid's sweep"
+    )
+    p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="grid: the optimisers' files")
+    p.add_argument("--plot", type=Path, metavar="PNG", help="grid: best so far against evaluations")
     args = p.parse_args()
     if args.study == "grid":
-        grid(args.engine, args.grid, args.seeds)
+        grid(args.engine, args.grid, args.seeds, args.set, args.out_dir, args.plot)
     else:
         robustness(args.engine)
 
