@@ -5,10 +5,12 @@ robustness of the population's bite on held-out heads.
     python benchmarks/optimise_vs_grid.py grid --engine warp --grid results/full_factorial.h5
     python benchmarks/optimise_vs_grid.py robustness --engine warp
 
-``grid``: runs sweeps/optimise_default.toml with optimize.seed 0..4 (``--out-dir``/optimise_default_s<k>.h5)
-on the grid's engine, and prints, per seed, the evaluations and wall time it took to reach the grid's best
-soft-tissue impulse without bone contact (within the engine's run-to-run spread, ``ranking.spread_for``:
-0 on C MuJoCo, 0.51 % on MuJoCo Warp), and the median; ``--plot`` draws best-so-far against evaluations.
+``grid``: runs sweeps/optimise_default.toml with optimize.seed 0..4 (``--seeds``) into
+``--out-dir``/optimise_default_s<k>.h5 (``--resume`` continues a seed's file) on the grid's engine, and
+prints per seed the evaluations it took to reach the grid's best soft-tissue impulse without bone contact
+within the engine's run-to-run spread (``ranking.spread_for``: 0 on C MuJoCo, 0.51 % on MuJoCo Warp) and
+within each of ``--tolerances``, its best after all evaluations, and the medians; ``--plot`` draws best so
+far against evaluations.
 ``--set KEY=VALUE`` changes the optimiser's sweep keys as the grid's sweep was changed (the grid file must
 have been run with the same [head], [scene] and [timing], or the comparison stops with the key that
 differs): e.g. the quick timing at dt 2 ms on C MuJoCo, docs/optimisation.md. ``robustness``: optimises
@@ -51,25 +53,37 @@ def _optimiser_config(sets: Sequence[str]) -> OptimisationConfig:
     return dataclasses.replace(base, sweep=with_overrides(base.sweep, overrides)) if overrides else base
 
 
-def _grid_best(path: Path, cfg: OptimisationConfig, engine: str) -> tuple[float, str, float]:
-    """The grid's lowest soft impulse without bone contact, its bite, and the spread that ties with it."""
+def _check_grid(path: Path, cfg: OptimisationConfig, engine: str) -> None:
+    """Stop unless the grid file ran the optimiser's [head], [scene] and [timing] on its engine."""
     attrs = store.load_attrs(path)
     stored = parse_stored_config(attrs["config_text"])
     for section in ("head", "scene", "timing"):
+        ran = dataclasses.asdict(getattr(stored, section))
         for key, value in dataclasses.asdict(getattr(cfg.sweep, section)).items():
-            if dataclasses.asdict(getattr(stored, section))[key] != value:
+            if ran[key] != value:
                 raise SystemExit(
-                    f"error: {path} ran {section}.{key} = {dataclasses.asdict(getattr(stored, section))[key]!r}, "
-                    f"the optimiser {value!r}: pass --set {section}.{key}=... as the grid's sweep had it"
+                    f"error: {path} ran {section}.{key} = {ran[key]!r}, the optimiser {value!r}: pass "
+                    f"--set {section}.{key}=... as the grid's sweep had it"
                 )
     grid_engine = str(attrs["engine"]).split(":")[0]
     if grid_engine != engine:
         raise SystemExit(f"error: {path} ran on engine {grid_engine}: pass --engine {grid_engine}")
+
+
+def _grid_best(path: Path) -> tuple[float, str]:
+    """The grid's lowest soft impulse without bone contact, and its bite."""
     frame = store.load(path)
+    if not frame["done"].all():
+        raise SystemExit(f"error: {path} is not finished ({int(frame['done'].sum())}/{len(frame)} done)")
     ok = frame[(frame["status"] == "ok") & (frame["bone_impulse_n_s"] <= 0)]
     row = ok.loc[ok[OBJECTIVE].idxmin()]
-    bite = "/".join(f"{row[name]:g}" for name in PARAMETER_NAMES)
-    return float(row[OBJECTIVE]), bite, spread_for(engine, OBJECTIVE)
+    return float(row[OBJECTIVE]), "/".join(f"{row[name]:g}" for name in PARAMETER_NAMES)
+
+
+def _first_within(curve: np.ndarray, limit: float) -> float:
+    """The 1-based evaluation at which the best so far first reaches ``limit`` (inf: never)."""
+    hit = np.flatnonzero(curve <= limit)
+    return int(hit[0]) + 1 if len(hit) else np.inf
 
 
 def _plot(curves: dict[int, np.ndarray], best: float, spread: float, path: Path) -> None:
@@ -93,35 +107,56 @@ def _plot(curves: dict[int, np.ndarray], best: float, spread: float, path: Path)
 
 
 def grid(
-    engine: str, grid_file: Path, seeds: int, sets: Sequence[str], out_dir: Path, plot: Path | None
+    engine: str,
+    grid_file: Path,
+    seeds: Sequence[int],
+    sets: Sequence[str],
+    out_dir: Path,
+    plot: Path | None,
+    resume: bool,
+    tolerances: Sequence[float],
 ) -> None:
     base = _optimiser_config(sets)
-    best, bite, spread = _grid_best(grid_file, base, engine)
-    rows, curves = [], {}
-    for seed in range(seeds):
+    _check_grid(grid_file, base, engine)  # before any seed runs; its best is read after them
+    spread = spread_for(engine, OBJECTIVE)
+    tolerances = sorted({spread, *tolerances})
+    curves, found, sim = {}, {}, {}
+    for seed in seeds:
         cfg = dataclasses.replace(base, optimize=dataclasses.replace(base.optimize, seed=seed))
         out = out_dir / f"optimise_default_s{seed}.h5"
+        again = resume and out.exists()
         t0 = time.perf_counter()
-        summary = run_optimisation(cfg, out, force=True, engine=engine, progress=False, report=False)
+        summary = run_optimisation(
+            cfg, out, resume=again, force=not again, engine=engine, progress=False, report=False
+        )
         wall = time.perf_counter() - t0
-        cand = store.load_candidates(out)
-        curves[seed] = cand["best_so_far"].to_numpy()
-        hit = np.flatnonzero(curves[seed] <= best * (1 + spread))
-        found = summary.best or {}
-        found_bite = "/".join(f"{found[name]:.1f}" for name in PARAMETER_NAMES) if found else "none"
-        rows.append((seed, hit[0] + 1 if len(hit) else np.inf, float(curves[seed][-1]), found_bite, wall))
+        curves[seed] = store.load_candidates(out)["best_so_far"].to_numpy()
+        best_bite = summary.best or {}
+        found[seed] = "/".join(f"{best_bite[name]:.1f}" for name in PARAMETER_NAMES) if best_bite else "none"
+        sim[seed] = summary.sim_s
         print(
-            f"seed {seed}: {len(cand)} evaluations in {wall:.0f} s, best {curves[seed][-1]:.4g} at {found_bite}"
+            f"seed {seed}: {len(curves[seed])} evaluations, {summary.sim_s:.0f} s simulating ({wall:.0f} s "
+            f"this call), best {curves[seed][-1]:.4g} at {found[seed]}"
         )
-    n = len(curves[0])
-    print(f"grid best {OBJECTIVE} (no bone contact): {best:.4g} at {bite}; tie within {spread:.2%}")
-    print(f"| seed | evaluations to the grid's best | best after {n} | at | vs grid | wall s |")
-    print("|---|---|---|---|---|---|")
-    for seed, hits, value, found_bite, wall in rows:
+    best, bite = _grid_best(grid_file)
+    n = len(next(iter(curves.values())))
+    print(f"grid best {OBJECTIVE} (no bone contact): {best:.4g} at {bite}; run-to-run spread {spread:.2%}")
+    within = " | ".join(f"evaluations to within {tol:.2%}" for tol in tolerances)
+    print(f"| seed | {within} | best after {n} | at | vs grid | simulating s |")
+    print("|---|" + "---|" * (len(tolerances) + 4))
+    rows = []
+    for seed, curve in curves.items():
+        reached = [_first_within(curve, best * (1 + tol)) for tol in tolerances]
+        rows.append((seed, reached, float(curve[-1]), found[seed], sim[seed]))
+    for seed, reached, value, found_bite, sim_s in rows:
+        cells = " | ".join(str(r) for r in reached)
         print(
-            f"| {seed} | {hits} | {value:.4g} | {found_bite} | {100 * (value / best - 1):+.2f} % | {wall:.0f} |"
+            f"| {seed} | {cells} | {value:.4g} | {found_bite} | {100 * (value / best - 1):+.2f} % | {sim_s:.0f} |"
         )
-    print(f"median: {np.median([r[1] for r in rows])} evaluations, {np.median([r[4] for r in rows]):.0f} s")
+    medians = ", ".join(
+        f"{np.median([r[1][k] for r in rows])} within {tol:.2%}" for k, tol in enumerate(tolerances)
+    )
+    print(f"median over {len(rows)} seeds: {medians}; {np.median([r[4] for r in rows]):.0f} s simulating")
     if plot is not None:
         _plot(curves, best, spread, plot)
         print(f"wrote {plot}")
@@ -164,7 +199,14 @@ def main() -> None:
     p.add_argument(
         "--grid", type=Path, default=ROOT / "results" / "full_factorial.h5", help="the grid's results"
     )
-    p.add_argument("--seeds", type=int, default=5)
+    p.add_argument("--seeds", default="0,1,2,3,4", help="grid: the optimiser seeds, comma-separated")
+    p.add_argument("--resume", action="store_true", help="grid: continue a seed whose file is there")
+    p.add_argument(
+        "--tolerances",
+        default="0.0051,0.01",
+        help="grid: also count evaluations to within these shares of the grid's best (0.0051: the p95 "
+        "run-to-run spread of MuJoCo Warp, for a deterministic engine)",
+    )
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="grid: as on the grid's sweep"
     )
@@ -172,7 +214,9 @@ def main() -> None:
     p.add_argument("--plot", type=Path, metavar="PNG", help="grid: best so far against evaluations")
     args = p.parse_args()
     if args.study == "grid":
-        grid(args.engine, args.grid, args.seeds, args.set, args.out_dir, args.plot)
+        seeds = [int(k) for k in args.seeds.split(",")]
+        tolerances = [float(t) for t in args.tolerances.split(",")]
+        grid(args.engine, args.grid, seeds, args.set, args.out_dir, args.plot, args.resume, tolerances)
     else:
         robustness(args.engine)
 
