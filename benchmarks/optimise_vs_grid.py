@@ -47,8 +47,8 @@ ROOT = Path(__file__).resolve().parents[1]
 OBJECTIVE = "soft_impulse_n_s"
 
 
-def _optimiser_config(sets: Sequence[str]) -> OptimisationConfig:
-    base = load_optimisation_config(ROOT / "sweeps" / "optimise_default.toml")
+def _optimiser_config(name: str, sets: Sequence[str]) -> OptimisationConfig:
+    base = load_optimisation_config(ROOT / "sweeps" / f"{name}.toml")
     overrides = dict(parse_override(text) for text in sets)
     return dataclasses.replace(base, sweep=with_overrides(base.sweep, overrides)) if overrides else base
 
@@ -116,7 +116,7 @@ def grid(
     resume: bool,
     tolerances: Sequence[float],
 ) -> None:
-    base = _optimiser_config(sets)
+    base = _optimiser_config("optimise_default", sets)
     _check_grid(grid_file, base, engine)  # before any seed runs; its best is read after them
     spread = spread_for(engine, OBJECTIVE)
     tolerances = sorted({spread, *tolerances})
@@ -162,9 +162,9 @@ def grid(
         print(f"wrote {plot}")
 
 
-def robustness(engine: str) -> None:
-    cfg = load_optimisation_config(ROOT / "sweeps" / "optimise_population.toml")
-    heads_dir = ROOT / "results" / "optimise_population_heads"
+def robustness(engine: str, sets: Sequence[str], out_dir: Path, resume: bool) -> None:
+    cfg = _optimiser_config("optimise_population", sets)
+    heads_dir = out_dir / "optimise_population_heads"
     members = build_population(cfg, heads_dir, say=print)
     held_out = members[-2:]
     train = dataclasses.replace(
@@ -176,8 +176,11 @@ def robustness(engine: str) -> None:
     alone = dataclasses.replace(cfg, population=dataclasses.replace(cfg.population, heads=0))
     bites = {}
     for label, run_cfg in (("population", train), ("default head", alone)):
-        out = ROOT / "results" / f"robustness_{label.replace(' ', '_')}.h5"
-        best = run_optimisation(run_cfg, out, force=True, engine=engine, progress=False, report=False).best
+        out = out_dir / f"robustness_{label.replace(' ', '_')}.h5"
+        again = resume and out.exists()
+        best = run_optimisation(
+            run_cfg, out, resume=again, force=not again, engine=engine, progress=False, report=False
+        ).best
         bites[label] = np.array([[best[n] for n in PARAMETER_NAMES]])
     from mjxbite.engines.select import select_engine
     from mjxbite.scene import scene_from_config
@@ -193,14 +196,14 @@ def robustness(engine: str) -> None:
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", choices=("grid", "robustness"))
-    p.add_argument("--engine", default="auto", help="grid: the grid file's engine (cpu, warp, mjx)")
+    p.add_argument("--engine", default="auto", help="cpu, warp or mjx (grid: the grid file's)")
     p.add_argument(
         "--grid", type=Path, default=ROOT / "results" / "full_factorial.h5", help="the grid's results"
     )
     p.add_argument("--seeds", default="0,1,2,3,4", help="grid: the optimiser seeds, comma-separated")
-    p.add_argument("--resume", action="store_true", help="grid: continue a seed whose file is there")
+    p.add_argument("--resume", action="store_true", help="continue an optimiser's file if it is there")
     p.add_argument(
         "--tolerances",
         default="0.0051,0.01",
@@ -208,9 +211,13 @@ def main() -> None:
         "run-to-run spread of MuJoCo Warp, for a deterministic engine)",
     )
     p.add_argument(
-        "--set", action="append", default=[], metavar="KEY=VALUE", help="grid: as on the grid's sweep"
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a sweep key of the optimisers' configs (grid: as the grid's sweep had it)",
     )
-    p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="grid: the optimisers' files")
+    p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="the optimisers' files")
     p.add_argument("--plot", type=Path, metavar="PNG", help="grid: best so far against evaluations")
     args = p.parse_args()
     if args.study == "grid":
@@ -218,7 +225,7 @@ def main() -> None:
         tolerances = [float(t) for t in args.tolerances.split(",")]
         grid(args.engine, args.grid, seeds, args.set, args.out_dir, args.plot, args.resume, tolerances)
     else:
-        robustness(args.engine)
+        robustness(args.engine, args.set, args.out_dir, args.resume)
 
 
 if __name__ == "__main__":
