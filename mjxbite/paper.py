@@ -7,8 +7,8 @@ Runs ``sweeps/paper_entry.toml``, picks the entry with the lowest f_t total amon
 (the paper's procedure; ``--exit-at soft`` picks the lowest soft-tissue impulse instead, ``--exit-at
 paper`` the paper's 90 deg / 70 mm), runs ``sweeps/paper_exit.toml`` there, and prints a table per
 metric: the paper's f_t total and peak (Figs. 5 and 6; they depend on the engine and the mesh), and the
-soft-tissue impulse, sustained peak and bone impulse that mean the same on every engine and mesh
-(docs/metrics.md), with the tied-best bites of each study and the paper's findings. ``--preset`` and
+soft-tissue impulse, sustained peak and bone impulse, which do not depend on the collider's contact
+count (docs/metrics.md), with the tied-best bites of each study and the paper's findings. ``--preset`` and
 ``--set`` apply to both studies, as on ``python -m mjxbite.sweep`` (the exit study's entry is set after
 them). Both sweeps stream to HDF5 and can be resumed.
 """
@@ -122,8 +122,10 @@ def run_paper(
         [
             "# The paper's two studies, reproduced",
             "",
-            "f_t's total and peak are the paper's metrics: they change with the engine and the mesh. The "
-            "soft-tissue impulse and sustained peak mean the same on every engine and mesh (docs/metrics.md).",
+            "f_t's total and peak are the paper's metrics: a mean per contact point, they change with the "
+            "engine's collider and the mesh. The soft-tissue impulse and sustained peak do not depend on how "
+            "many points a collider makes, and converge with the mesh (docs/metrics.md); the head: lines say "
+            "what this head's forces are off by.",
             "",
             _markdown(
                 "Entry study (paper Fig. 5)",
