@@ -95,11 +95,11 @@ def _plot(curves: dict[int, np.ndarray], best: float, spread: float, path: Path)
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     for seed, curve in curves.items():
         ax.step(np.arange(1, len(curve) + 1), curve, where="post", label=f"seed {seed}")
-    ax.axhline(best, color="k", ls="--", lw=1, label="the 600-point grid's best")
+    ax.axhline(best, color="k", ls="--", lw=1, label="the 600-point grid's best (no bone contact)")
     if spread > 0:
         ax.axhspan(best, best * (1 + spread), color="k", alpha=0.1, label="within the run-to-run spread")
     ax.set_xlabel("evaluations")
-    ax.set_ylabel(f"best so far: {OBJECTIVE} (N s), no bone contact")
+    ax.set_ylabel("best so far: soft impulse (N s)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
