@@ -30,16 +30,11 @@ from pathlib import Path
 import numpy as np
 
 from mjxbite import store
-from mjxbite.config import (
-    OptimisationConfig,
-    load_optimisation_config,
-    parse_override,
-    parse_stored_config,
-    with_overrides,
-)
+from mjxbite.config import OptimisationConfig, load_optimisation_config, parse_stored_config
 from mjxbite.optimize import run_optimisation
 from mjxbite.optimize.run import _simulate_generation
 from mjxbite.population import build_population
+from mjxbite.presets import apply_sets
 from mjxbite.ranking import spread_for
 from mjxbite.schema import PARAMETER_NAMES
 
@@ -49,8 +44,7 @@ OBJECTIVE = "soft_impulse_n_s"
 
 def _optimiser_config(name: str, sets: Sequence[str]) -> OptimisationConfig:
     base = load_optimisation_config(ROOT / "sweeps" / f"{name}.toml")
-    overrides = dict(parse_override(text) for text in sets)
-    return dataclasses.replace(base, sweep=with_overrides(base.sweep, overrides)) if overrides else base
+    return dataclasses.replace(base, sweep=apply_sets(base.sweep, sets))
 
 
 def _check_grid(path: Path, cfg: OptimisationConfig, engine: str) -> None:
@@ -124,10 +118,10 @@ def grid(
     for seed in seeds:
         cfg = dataclasses.replace(base, optimize=dataclasses.replace(base.optimize, seed=seed))
         out = out_dir / f"optimise_default_s{seed}.h5"
-        again = resume and out.exists()
         t0 = time.perf_counter()
+        # run_optimisation starts a seed afresh where --resume finds no file
         summary = run_optimisation(
-            cfg, out, resume=again, force=not again, engine=engine, progress=False, report=False
+            cfg, out, resume=resume, force=not resume, engine=engine, progress=False, report=False
         )
         wall = time.perf_counter() - t0
         curves[seed] = store.load_candidates(out)["best_so_far"].to_numpy()
@@ -177,9 +171,8 @@ def robustness(engine: str, sets: Sequence[str], out_dir: Path, resume: bool) ->
     bites = {}
     for label, run_cfg in (("population", train), ("default head", alone)):
         out = out_dir / f"robustness_{label.replace(' ', '_')}.h5"
-        again = resume and out.exists()
         best = run_optimisation(
-            run_cfg, out, resume=again, force=not again, engine=engine, progress=False, report=False
+            run_cfg, out, resume=resume, force=not resume, engine=engine, progress=False, report=False
         ).best
         bites[label] = np.array([[best[n] for n in PARAMETER_NAMES]])
     from mjxbite.engines.select import select_engine

@@ -38,6 +38,7 @@ __all__ = [
     "add_preset_argument",
     "add_set_argument",
     "apply_preset",
+    "apply_sets",
     "command_line_config",
     "fidelity_line",
     "fidelity_of",
@@ -151,7 +152,11 @@ def add_set_argument(parser: argparse.ArgumentParser) -> None:
 def command_line_config(path: Path | str | None, preset: str | None, sets: Sequence[str] = ()) -> SweepConfig:
     """The config a command line means: the file (None: the default sweep), then the preset, then each
     ``--set KEY=VALUE``, so that a key given on the line wins over the preset's."""
-    cfg = apply_preset(load_config(path) if path is not None else default_config(), preset)
+    return apply_sets(apply_preset(load_config(path) if path is not None else default_config(), preset), sets)
+
+
+def apply_sets(cfg: SweepConfig, sets: Sequence[str]) -> SweepConfig:
+    """``cfg`` with each ``KEY=VALUE`` of ``sets`` (``--set`` texts, TOML values) applied; none: ``cfg``."""
     return with_overrides(cfg, dict(parse_override(text) for text in sets)) if sets else cfg
 
 
