@@ -30,7 +30,12 @@ from pathlib import Path
 import numpy as np
 
 from mjxbite import store
-from mjxbite.config import OptimisationConfig, load_optimisation_config, parse_stored_config
+from mjxbite.config import (
+    BOUNDARY_HANDLINGS,
+    OptimisationConfig,
+    load_optimisation_config,
+    parse_stored_config,
+)
 from mjxbite.optimize import run_optimisation
 from mjxbite.optimize.run import _simulate_generation
 from mjxbite.population import build_population
@@ -42,9 +47,10 @@ ROOT = Path(__file__).resolve().parents[1]
 OBJECTIVE = "soft_impulse_n_s"
 
 
-def _optimiser_config(name: str, sets: Sequence[str]) -> OptimisationConfig:
+def _optimiser_config(name: str, sets: Sequence[str], boundary: str | None = None) -> OptimisationConfig:
     base = load_optimisation_config(ROOT / "sweeps" / f"{name}.toml")
-    return dataclasses.replace(base, sweep=apply_sets(base.sweep, sets))
+    optimize = dataclasses.replace(base.optimize, boundary=boundary or base.optimize.boundary)
+    return dataclasses.replace(base, sweep=apply_sets(base.sweep, sets), optimize=optimize)
 
 
 def _check_grid(path: Path, cfg: OptimisationConfig, engine: str) -> None:
@@ -109,8 +115,9 @@ def grid(
     plot: Path | None,
     resume: bool,
     tolerances: Sequence[float],
+    boundary: str | None = None,
 ) -> None:
-    base = _optimiser_config("optimise_default", sets)
+    base = _optimiser_config("optimise_default", sets, boundary)
     _check_grid(grid_file, base, engine)  # before any seed runs; its best is read after them
     spread = spread_for(engine, OBJECTIVE)
     tolerances = sorted({spread, *tolerances})
@@ -156,8 +163,10 @@ def grid(
         print(f"wrote {plot}")
 
 
-def robustness(engine: str, sets: Sequence[str], out_dir: Path, resume: bool) -> None:
-    cfg = _optimiser_config("optimise_population", sets)
+def robustness(
+    engine: str, sets: Sequence[str], out_dir: Path, resume: bool, boundary: str | None = None
+) -> None:
+    cfg = _optimiser_config("optimise_population", sets, boundary)
     heads_dir = out_dir / "optimise_population_heads"
     members = build_population(cfg, heads_dir, say=print)
     held_out = members[-2:]
@@ -210,15 +219,30 @@ def main() -> None:
         metavar="KEY=VALUE",
         help="a sweep key of the optimisers' configs (grid: as the grid's sweep had it)",
     )
+    p.add_argument(
+        "--boundary",
+        choices=BOUNDARY_HANDLINGS,
+        help="the optimisers' optimize.boundary (default: the configs')",
+    )
     p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="the optimisers' files")
     p.add_argument("--plot", type=Path, metavar="PNG", help="grid: best so far against evaluations")
     args = p.parse_args()
     if args.study == "grid":
         seeds = [int(k) for k in args.seeds.split(",")]
         tolerances = [float(t) for t in args.tolerances.split(",")]
-        grid(args.engine, args.grid, seeds, args.set, args.out_dir, args.plot, args.resume, tolerances)
+        grid(
+            args.engine,
+            args.grid,
+            seeds,
+            args.set,
+            args.out_dir,
+            args.plot,
+            args.resume,
+            tolerances,
+            args.boundary,
+        )
     else:
-        robustness(args.engine, args.set, args.out_dir, args.resume)
+        robustness(args.engine, args.set, args.out_dir, args.resume, args.boundary)
 
 
 if __name__ == "__main__":

@@ -61,6 +61,7 @@ if typing.TYPE_CHECKING:
 
 __all__ = [
     "AGGREGATES",
+    "BOUNDARY_HANDLINGS",
     "CONSTRAINT_METRICS",
     "DEFAULT_GRID",
     "ENGINE_NAMES",
@@ -1242,6 +1243,8 @@ _UNFIT_METRICS = {
 AGGREGATES: tuple[str, ...] = ("mean", "worst")
 #: Ask-and-tell samplers (``mjxbite.optimize.samplers.SAMPLERS`` implements each).
 SAMPLER_NAMES: tuple[str, ...] = ("cmaes",)
+#: How a sampler keeps to the bounds (``optimize.samplers.CmaesSampler`` says what each does).
+BOUNDARY_HANDLINGS: tuple[str, ...] = ("project", "resample")
 _CONSTRAINT_RE = re.compile(r"\s*([A-Za-z0-9_]+)\s*<=\s*(\S+)\s*")
 #: Parameters an optimisation may search besides the bite's four ([timing] keys, each per candidate):
 #: name -> (the [timing] key and value it needs, why: it means nothing otherwise).
@@ -1320,6 +1323,8 @@ class OptimizeConfig:
     candidates_per_generation: int = _f(0, lo=0, hi=10_000)
     #: The search's initial spread, as a share of each bound's width.
     initial_spread: float = _f(0.25, lo=0.0, hi=1.0, lo_open=True)
+    #: How the search keeps to the bounds: ``"project"`` reaches an optimum on a bound exactly.
+    boundary: str = _f("project", choices=BOUNDARY_HANDLINGS)
     objective: str = "soft_impulse_n_s"
     aggregate: str = _f("mean", choices=AGGREGATES)
     constraints: tuple[str, ...] = ()

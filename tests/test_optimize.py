@@ -11,6 +11,7 @@ import pytest
 
 from mjxbite import schema
 from mjxbite.config import (
+    BOUNDARY_HANDLINGS,
     OPTIONAL_PARAMETERS,
     ConfigError,
     config_hash,
@@ -26,7 +27,7 @@ from mjxbite.optimize import (
     score_generation,
 )
 from mjxbite.optimize.__main__ import main
-from mjxbite.optimize.samplers import CmaesSampler, restore
+from mjxbite.optimize.samplers import CmaesSampler, SamplerStateError, restore
 from mjxbite.population import build_population, draw_parameters, head_shape, members_from
 from mjxbite.store import StoreError
 from mjxbite.store.evaluations import (
@@ -122,11 +123,12 @@ def test_each_head_clips_the_insertion_depth_to_its_cavity():
     assert bites_for_head(bites, 30.0)[:, 3].tolist() == [30.0, 10.0]  # never exits deeper than it went
 
 
-def test_a_restored_sampler_continues_as_the_uninterrupted_one():
+@pytest.mark.parametrize("boundary", BOUNDARY_HANDLINGS)
+def test_a_restored_sampler_continues_as_the_uninterrupted_one(boundary):
     def f(x: np.ndarray) -> np.ndarray:
         return ((x - 0.3) ** 2).sum(axis=1)
 
-    a = CmaesSampler(4, seed=7)
+    a = CmaesSampler(4, seed=7, boundary=boundary)
     for _ in range(3):
         x = a.ask()
         a.tell(x, f(x))
@@ -137,6 +139,39 @@ def test_a_restored_sampler_continues_as_the_uninterrupted_one():
         assert ((xa >= 0) & (xa <= 1)).all()
         a.tell(xa, f(xa))
         b.tell(xb, f(xb))
+
+
+def test_projection_reaches_an_optimum_on_a_bound_and_resampling_does_not():
+    def f(x: np.ndarray) -> np.ndarray:  # lowest at the corner x = 0 of the box, rising inside it
+        return 1.0 + x.sum(axis=1)
+
+    on_bound = {}
+    for boundary in BOUNDARY_HANDLINGS:
+        sampler = CmaesSampler(4, seed=3, boundary=boundary)
+        for _ in range(12):
+            x = sampler.ask()
+            assert ((x >= 0) & (x <= 1)).all()
+            sampler.tell(x, f(x))
+        on_bound[boundary] = int((x == 0.0).sum())  # coordinates of the last generation on their bound
+    assert on_bound["project"] >= x.size // 4 and on_bound["resample"] == 0
+
+
+def test_a_projecting_sampler_is_told_the_candidates_it_asked():
+    sampler = CmaesSampler(4, seed=0, boundary="project")
+    x = sampler.ask()
+    with pytest.raises(ValueError, match="candidates of the last ask"):
+        sampler.tell(x[::-1], np.arange(len(x), dtype=float))
+    sampler.tell(x, np.arange(len(x), dtype=float))
+    with pytest.raises(ValueError, match="candidates of the last ask"):
+        sampler.tell(x, np.arange(len(x), dtype=float))  # told twice
+
+
+def test_a_sampler_state_stored_before_the_boundary_option_resamples():
+    state = CmaesSampler(4, seed=1, boundary="resample").state()
+    del state["boundary"]
+    assert restore(state).boundary == "resample"
+    with pytest.raises(SamplerStateError, match="boundary handling 'clip'"):
+        restore({**state, "boundary": "clip"})
 
 
 def test_population_draws_one_value_per_stratum_within_the_ranges():

@@ -288,6 +288,7 @@ def run_optimisation(
                 seed=opt.seed,
                 population=opt.candidates_per_generation,
                 spread=opt.initial_spread,
+                boundary=opt.boundary,
             )
         )
         start = store.n_generations

@@ -14,6 +14,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from mjxbite.config import BOUNDARY_HANDLINGS
 from mjxbite.errors import Error
 
 __all__ = ["SAMPLERS", "CmaesSampler", "Sampler", "SamplerStateError", "restore"]
@@ -68,6 +69,13 @@ def _decode(value: Any) -> Any:
 class CmaesSampler:
     """CMA-ES (the ``cmaes`` library's ``CMA``) in the unit box, started at its centre.
 
+    ``boundary`` is how it keeps to the box (``config.BOUNDARY_HANDLINGS``). ``"resample"``: the
+    library's own bounds, which draw again until a candidate lies inside, so a candidate comes near a
+    bound but not onto it. ``"project"``: the search runs unbounded, each candidate is its draw clipped
+    to the box, and the sampler is told ``value * (1 + |draw - candidate|^2)`` (a penalty growing with
+    the distance outside, as in Hansen's boundary handling, so the mean comes back to the box): every
+    draw past a bound is a bite on it, and an optimum on a bound is reached exactly.
+
     Its state is the library's own serialisable attributes (``CMA.__getstate__``, plain arrays and
     numbers) plus what that leaves out or rounds: the Mersenne Twister state of its generator, and the
     covariance matrix whole (``__getstate__`` keeps its upper triangle, but the updates leave it
@@ -77,13 +85,17 @@ class CmaesSampler:
     name = "cmaes"
     LIBRARY = "cmaes"
 
-    def __init__(self, dim: int, *, seed: int, population: int = 0, spread: float = 0.25) -> None:
+    def __init__(
+        self, dim: int, *, seed: int, population: int = 0, spread: float = 0.25, boundary: str = "project"
+    ) -> None:
         import cmaes
 
+        self.boundary = _checked_boundary(boundary)
+        self._drawn: np.ndarray | None = None  # the last ask's draws, before clipping ("project")
         self._cma = cmaes.CMA(
             mean=np.full(dim, 0.5),
             sigma=spread,
-            bounds=np.tile([0.0, 1.0], (dim, 1)),
+            bounds=np.tile([0.0, 1.0], (dim, 1)) if self.boundary == "resample" else None,
             seed=seed,
             population_size=population or None,
         )
@@ -93,15 +105,31 @@ class CmaesSampler:
         return int(self._cma.population_size)
 
     def ask(self) -> np.ndarray:
-        return np.array([self._cma.ask() for _ in range(self.population)])
+        drawn = np.array([self._cma.ask() for _ in range(self.population)])
+        if self.boundary == "resample":
+            return drawn
+        self._drawn = drawn
+        return np.clip(drawn, 0.0, 1.0)
 
     def tell(self, candidates: np.ndarray, values: np.ndarray) -> None:
-        self._cma.tell([(np.asarray(x, float), float(v)) for x, v in zip(candidates, values, strict=True)])
+        candidates, values = np.asarray(candidates, float), np.asarray(values, float)
+        if self.boundary == "project":
+            drawn = self._drawn
+            if (
+                drawn is None
+                or drawn.shape != candidates.shape
+                or not np.array_equal(np.clip(drawn, 0.0, 1.0), candidates)
+            ):
+                raise ValueError("tell() takes the candidates of the last ask(), in its order")
+            values = values * (1.0 + ((drawn - candidates) ** 2).sum(axis=1))
+            candidates, self._drawn = drawn, None
+        self._cma.tell([(x, float(v)) for x, v in zip(candidates, values, strict=True)])
 
     def state(self) -> dict[str, Any]:
         rng = self._cma._rng.get_state()  # the library's generator: a tuple of plain values
         return {
             "sampler": self.name,
+            "boundary": self.boundary,
             "library": f"{self.LIBRARY} {importlib.metadata.version(self.LIBRARY)}",
             "attributes": _encode(self._cma.__getstate__()),
             "covariance": _encode(self._cma._C),
@@ -119,11 +147,19 @@ class CmaesSampler:
                 "version to resume (pyproject pins it), or start the run again with --force"
             )
         self = cls.__new__(cls)
+        # A state stored before the option existed is the library's resampling.
+        self.boundary, self._drawn = _checked_boundary(state.get("boundary", "resample")), None
         self._cma = cmaes.CMA.__new__(cmaes.CMA)
         self._cma.__setstate__(_decode(state["attributes"]))
         self._cma._C = _decode(state["covariance"])
         self._cma._rng.set_state(tuple(_decode(state["rng"])))
         return self
+
+
+def _checked_boundary(boundary: str) -> str:
+    if boundary not in BOUNDARY_HANDLINGS:
+        raise SamplerStateError(f"boundary handling {boundary!r}; known: {', '.join(BOUNDARY_HANDLINGS)}")
+    return boundary
 
 
 #: ``optimize.sampler`` name -> class (each has ``from_state``).
