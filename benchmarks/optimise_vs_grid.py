@@ -15,8 +15,8 @@ far against evaluations.
 have been run with the same [head], [scene] and [timing], or the comparison stops with the key that
 differs): e.g. the quick timing at dt 2 ms on C MuJoCo, docs/optimisation.md. ``robustness``: optimises
 over the population of sweeps/optimise_population.toml minus its last two procedural heads and over the
-default head alone, then simulates both best bites on the two held-out heads and prints the table
-(soft-tissue impulse and bone contact per head).
+default head alone (``--train-heads K``: the base head and the first K drawn heads), then simulates both
+best bites on the two held-out heads and prints the table (soft-tissue impulse and bone contact per head).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ from mjxbite.config import (
     parse_stored_config,
 )
 from mjxbite.optimize import run_optimisation
-from mjxbite.optimize.run import _simulate_generation
+from mjxbite.optimize.run import _simulate_generation, head_scene
 from mjxbite.population import build_population
 from mjxbite.presets import apply_sets
 from mjxbite.ranking import spread_for
@@ -164,16 +164,31 @@ def grid(
 
 
 def robustness(
-    engine: str, sets: Sequence[str], out_dir: Path, resume: bool, boundary: str | None = None
+    engine: str,
+    sets: Sequence[str],
+    out_dir: Path,
+    resume: bool,
+    boundary: str | None = None,
+    train_heads: int | None = None,
+    plot: Path | None = None,
 ) -> None:
     cfg = _optimiser_config("optimise_population", sets, boundary)
     heads_dir = out_dir / "optimise_population_heads"
     members = build_population(cfg, heads_dir, say=print)
-    held_out = members[-2:]
+    held_out, drawn = members[-2:], members[1:-2]
+    if train_heads is not None:
+        if not 0 <= train_heads <= len(drawn):
+            raise SystemExit(
+                f"error: --train-heads {train_heads}: the population has {len(drawn)} to train on"
+            )
+        drawn = drawn[:train_heads]
+    print(
+        f"trained on base + {', '.join(m.name for m in drawn)}; held out {', '.join(m.name for m in held_out)}"
+    )
     train = dataclasses.replace(
         cfg,
         population=dataclasses.replace(
-            cfg.population, heads=0, meshes=tuple(m.config.head.source for m in members[1:-2])
+            cfg.population, heads=0, meshes=tuple(m.config.head.source for m in drawn)
         ),
     )
     alone = dataclasses.replace(cfg, population=dataclasses.replace(cfg.population, heads=0))
@@ -183,18 +198,76 @@ def robustness(
         best = run_optimisation(
             run_cfg, out, resume=resume, force=not resume, engine=engine, progress=False, report=False
         ).best
-        bites[label] = np.array([[best[n] for n in PARAMETER_NAMES]])
+        bites[label] = [best[n] for n in PARAMETER_NAMES]
+        print(f"best bite over the {label}: {'/'.join(f'{v:.1f}' for v in bites[label])}")
     from mjxbite.engines.select import select_engine
-    from mjxbite.scene import scene_from_config
 
-    scenes = [scene_from_config(m.config) for m in held_out]
+    heads = [members[0], *drawn, *held_out]
+    roles = ["train"] * (1 + len(drawn)) + ["held out"] * len(held_out)
+    scenes = [head_scene(m, cfg.optimize) for m in heads]
     eng, _ = select_engine(engine, scenes[0])
-    print("| bite optimised over | " + " | ".join(f"{m.name} impulse / bone" for m in held_out) + " |")
-    print("|---|" + "---|" * len(held_out))
-    for label, bite in bites.items():
-        metrics, _, _, _ = _simulate_generation(held_out, scenes, eng, bite)
-        cells = [f"{m['soft_impulse_n_s'][0]:.4g} / {m['bone_impulse_n_s'][0]:.3g}" for m in metrics]
-        print(f"| {label} | " + " | ".join(cells) + " |")
+    metrics, finished, _, _ = _simulate_generation(
+        heads, scenes, eng, np.array(list(bites.values())), PARAMETER_NAMES
+    )
+    for h, b in zip(*np.nonzero(~finished), strict=True):
+        print(
+            f"note: the bite over the {list(bites)[b]} did not finish on {heads[h].name}: its numbers are NaN"
+        )
+    soft = np.array([m["soft_impulse_n_s"] for m in metrics])  # (heads, bites)
+    bone = np.array([m["bone_impulse_n_s"] for m in metrics])
+    print(
+        "| head | role | " + " | ".join(f"bite over the {k}: soft / bone impulse (N s)" for k in bites) + " |"
+    )
+    print("|---|---|" + "---|" * len(bites))
+    for h, member in enumerate(heads):
+        cells = [f"{soft[h, b]:.4g} / {bone[h, b]:.3g}" for b in range(len(bites))]
+        print(f"| {member.name} | {roles[h]} | " + " | ".join(cells) + " |")
+    out_rows = [h for h, role in enumerate(roles) if role == "held out"]
+    for b, label in enumerate(bites):
+        held = soft[out_rows, b]
+        touched = int((bone[out_rows, b] > 0).sum())
+        print(
+            f"bite over the {label} on the held-out heads: worst {held.max():.4g}, mean {held.mean():.4g} N s; "
+            f"bone contact on {touched} of {len(out_rows)}"
+        )
+    if plot is not None:
+        _plot_robustness([m.name for m in heads], roles, list(bites), soft, bone, plot)
+        print(f"wrote {plot}")
+
+
+def _plot_robustness(
+    names: list[str],
+    roles: list[str],
+    labels: list[str],
+    soft: np.ndarray,
+    bone: np.ndarray,
+    path: Path,
+) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.0, 3.8))
+    x = np.arange(len(names))
+    width = 0.8 / len(labels)
+    for b, label in enumerate(labels):
+        bars = ax.bar(
+            x + (b - (len(labels) - 1) / 2) * width, soft[:, b], width, label=f"bite over the {label}"
+        )
+        for bar, touched in zip(bars, bone[:, b] > 0, strict=True):
+            if touched:
+                bar.set_hatch("//")
+    for h, role in enumerate(roles):
+        if role == "held out":
+            ax.axvspan(h - 0.5, h + 0.5, color="k", alpha=0.08, lw=0)
+    ax.set_xticks(x, [f"{n}\n({r})" for n, r in zip(names, roles, strict=True)], fontsize=8)
+    ax.set_ylabel("soft-tissue impulse (N s)")
+    ax.set_title("hatched: bone contact; shaded: held-out heads", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def main() -> None:
@@ -224,8 +297,18 @@ def main() -> None:
         choices=BOUNDARY_HANDLINGS,
         help="the optimisers' optimize.boundary (default: the configs')",
     )
+    p.add_argument(
+        "--train-heads",
+        type=int,
+        help="robustness: train on the base head and the first K drawn heads (default: all but the two held out)",
+    )
     p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="the optimisers' files")
-    p.add_argument("--plot", type=Path, metavar="PNG", help="grid: best so far against evaluations")
+    p.add_argument(
+        "--plot",
+        type=Path,
+        metavar="PNG",
+        help="grid: best so far against evaluations; robustness: both bites on every head",
+    )
     args = p.parse_args()
     if args.study == "grid":
         seeds = [int(k) for k in args.seeds.split(",")]
@@ -242,7 +325,9 @@ def main() -> None:
             args.boundary,
         )
     else:
-        robustness(args.engine, args.set, args.out_dir, args.resume, args.boundary)
+        robustness(
+            args.engine, args.set, args.out_dir, args.resume, args.boundary, args.train_heads, args.plot
+        )
 
 
 if __name__ == "__main__":
