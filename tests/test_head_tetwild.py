@@ -77,10 +77,12 @@ def test_a_stalled_trial_is_one_trial_and_the_next_meshes_one_vertex_more(proced
     said: list[str] = []
     tetrahedralize(procedural_surface.mesh, 150, progress=said.append)
     monkeypatch.undo()
-    assert "ran past 0.01 s" in said[0] and "ran past" not in " ".join(said[1:])
-    first = int(said[0].split(": ")[1].split()[0])
-    second = int(said[1].split(": ")[1].split()[0])
-    assert second == first + 1 and len(runs) == len(said)
+    counts = [int(line.split(": ")[1].split()[0]) for line in said]
+    stalled = ["ran past" in line for line in said]
+    assert "ran past 0.01 s" in said[0] and not stalled[-1] and len(runs) == len(said)
+    # A later trial may stall for real (CI saw one past 120 s): each stall, forced or not, is one trial and
+    # the next meshes one vertex more.
+    assert all(counts[i + 1] == counts[i] + 1 for i in range(len(said) - 1) if stalled[i]), said
 
 
 def test_a_trial_far_off_the_target_is_followed_by_one_sized_by_the_ratio(procedural_surface, monkeypatch):
