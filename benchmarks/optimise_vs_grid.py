@@ -14,9 +14,11 @@ far against evaluations.
 ``--set KEY=VALUE`` changes the optimiser's sweep keys as the grid's sweep was changed (the grid file must
 have been run with the same [head], [scene] and [timing], or the comparison stops with the key that
 differs): e.g. the quick timing at dt 2 ms on C MuJoCo, docs/optimisation.md. ``robustness``: optimises
-over the population of sweeps/optimise_population.toml minus its last two procedural heads and over the
-default head alone (``--train-heads K``: the base head and the first K drawn heads), then simulates both
-best bites on the two held-out heads and prints the table (soft-tissue impulse and bone contact per head).
+over the population of sweeps/optimise_population.toml with its last two drawn heads held out
+(``population.hold_out = 2``; ``--train-heads K``: K drawn heads to train on besides the base head, the
+population drawn as K + 2 heads) and over the default head alone, then simulates both best bites on every
+head and prints the table (soft-tissue impulse and bone impulse per head; worst and mean on the held-out
+heads); ``--plot`` draws it.
 """
 
 from __future__ import annotations
@@ -38,13 +40,14 @@ from mjxbite.config import (
 )
 from mjxbite.optimize import run_optimisation
 from mjxbite.optimize.run import _simulate_generation, head_scene
-from mjxbite.population import build_population
+from mjxbite.population import build_population, held_out_members
 from mjxbite.presets import apply_sets
 from mjxbite.ranking import spread_for
 from mjxbite.schema import PARAMETER_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
 OBJECTIVE = "soft_impulse_n_s"
+HELD_OUT = 2  # robustness: the population's last drawn heads, never optimised over
 
 
 def _optimiser_config(name: str, sets: Sequence[str], boundary: str | None = None) -> OptimisationConfig:
@@ -173,25 +176,14 @@ def robustness(
     plot: Path | None = None,
 ) -> None:
     cfg = _optimiser_config("optimise_population", sets, boundary)
-    heads_dir = out_dir / "optimise_population_heads"
-    members = build_population(cfg, heads_dir, say=print)
-    held_out, drawn = members[-2:], members[1:-2]
-    if train_heads is not None:
-        if not 0 <= train_heads <= len(drawn):
-            raise SystemExit(
-                f"error: --train-heads {train_heads}: the population has {len(drawn)} to train on"
-            )
-        drawn = drawn[:train_heads]
-    print(
-        f"trained on base + {', '.join(m.name for m in drawn)}; held out {', '.join(m.name for m in held_out)}"
-    )
+    pop = cfg.population
+    drawn = pop.heads - HELD_OUT if train_heads is None else train_heads
+    if drawn < 0:
+        raise SystemExit(f"error: --train-heads {train_heads} is below 0")
     train = dataclasses.replace(
-        cfg,
-        population=dataclasses.replace(
-            cfg.population, heads=0, meshes=tuple(m.config.head.source for m in drawn)
-        ),
+        cfg, population=dataclasses.replace(pop, heads=drawn + HELD_OUT, hold_out=HELD_OUT)
     )
-    alone = dataclasses.replace(cfg, population=dataclasses.replace(cfg.population, heads=0))
+    alone = dataclasses.replace(cfg, population=dataclasses.replace(pop, heads=0))
     bites = {}
     for label, run_cfg in (("population", train), ("default head", alone)):
         out = out_dir / f"robustness_{label.replace(' ', '_')}.h5"
@@ -202,8 +194,10 @@ def robustness(
         print(f"best bite over the {label}: {'/'.join(f'{v:.1f}' for v in bites[label])}")
     from mjxbite.engines.select import select_engine
 
-    heads = [members[0], *drawn, *held_out]
-    roles = ["train"] * (1 + len(drawn)) + ["held out"] * len(held_out)
+    heads_dir = out_dir / "robustness_population_heads"  # run_optimisation's <out stem>_heads
+    trained, held_out = build_population(train, heads_dir), held_out_members(train, heads_dir)
+    heads = [*trained, *held_out]
+    roles = ["train"] * len(trained) + ["held out"] * len(held_out)
     scenes = [head_scene(m, cfg.optimize) for m in heads]
     eng, _ = select_engine(engine, scenes[0])
     metrics, finished, _, _ = _simulate_generation(
@@ -300,7 +294,8 @@ def main() -> None:
     p.add_argument(
         "--train-heads",
         type=int,
-        help="robustness: train on the base head and the first K drawn heads (default: all but the two held out)",
+        help="robustness: draw K heads to train on besides the base head and the two held out (default: "
+        "optimise_population.toml's heads less two)",
     )
     p.add_argument("--out-dir", type=Path, default=ROOT / "results", help="the optimisers' files")
     p.add_argument(

@@ -1416,9 +1416,24 @@ class PopulationConfig:
     cavity_depth_mm: tuple[float, float] | None = None
     jaw_opening_deg: tuple[float, float] | None = None
     young_pa: tuple[float, float] | None = None
+    #: The last K drawn heads are held out: built and kept with the run, never optimised over (for
+    #: checking the optimised bite on heads it did not see). None (left out): none held out.
+    hold_out: int | None = None
 
     def __post_init__(self) -> None:
         _validate_fields(self, "population")
+        if self.hold_out is not None:
+            if not _is_int(self.hold_out) or not 1 <= self.hold_out <= self.heads:
+                raise ConfigError(
+                    f"'population.hold_out' {_show(self.hold_out)} must be an int from 1 to 'population.heads' "
+                    f"({self.heads}): the held-out heads are the last drawn ones",
+                    key="population.hold_out",
+                )
+            if not self.include_base and not self.meshes and self.hold_out == self.heads:
+                raise ConfigError(
+                    "'population.hold_out' holds out every head: nothing is left to optimise over",
+                    key="population.hold_out",
+                )
         if 0 < self.vertices < 50:
             raise ConfigError(
                 f"'population.vertices' {self.vertices} is below 50 (0: head.vertices)",

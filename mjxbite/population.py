@@ -31,6 +31,7 @@ __all__ = [
     "build_population",
     "draw_parameters",
     "head_shape",
+    "held_out_members",
     "members_from",
 ]
 
@@ -142,16 +143,40 @@ def build_population(
 ) -> list[HeadMember]:
     """Build the population of ``cfg`` into ``heads_dir`` (procedural heads only; the base head and the
     ``meshes`` folders are used where they are, and so is the base head for a member that differs from it
-    in material only) and return its members, base first."""
+    in material only) and return the members the bites are optimised over, base first: every drawn head
+    but the last ``population.hold_out`` (:func:`held_out_members`), then the meshes."""
+    pop = cfg.population
+    members = [HeadMember("base", cfg.sweep, {})] if pop.include_base else []
+    drawn = _drawn_members(cfg, Path(heads_dir), say)
+    members += drawn[: len(drawn) - (pop.hold_out or 0)]
+    for path in pop.meshes:
+        if not (Path(path) / "head.json").is_file():
+            raise PopulationError(
+                f"population.meshes: {path} is not a head folder (no head.json); build it with "
+                "`mjxbite head build --mesh FILE --out FOLDER`"
+            )
+        members.append(HeadMember(Path(path).name, _member_config(cfg.sweep, str(path), {}), {}))
+    return members
+
+
+def held_out_members(
+    cfg: OptimisationConfig, heads_dir: str | Path, *, say: Callable[[str], None] = lambda _m: None
+) -> list[HeadMember]:
+    """The last ``population.hold_out`` drawn heads (built into ``heads_dir`` if they are not there yet):
+    drawn with the others, kept with the run, never optimised over; [] without ``hold_out``."""
+    drawn = _drawn_members(cfg, Path(heads_dir), say)
+    return drawn[len(drawn) - (cfg.population.hold_out or 0) :]
+
+
+def _drawn_members(cfg: OptimisationConfig, folder: Path, say: Callable[[str], None]) -> list[HeadMember]:
+    """The ``population.heads`` procedural heads, each built once into ``folder/head_NN``."""
     from mjxbite.head.build import HeadOptions
 
-    pop = cfg.population
-    base = cfg.sweep
-    members = [HeadMember("base", base, {})] if pop.include_base else []
-    folder = Path(heads_dir)
+    pop, base = cfg.population, cfg.sweep
     if pop.heads:
         folder.mkdir(parents=True, exist_ok=True)
     options = HeadOptions(vertices=pop.vertices or base.head.vertices, mouth=base.head.mouth_refinement())
+    members = []
     for i, parameters in enumerate(draw_parameters(pop.ranges(), pop.heads, pop.seed)):
         if not set(parameters) - MATERIAL_PARAMETERS:
             # Only the tissue differs: the base head's mesh serves, and no fTetWild build adds its spread.
@@ -168,13 +193,6 @@ def build_population(
         members.append(
             HeadMember(f"head_{i:02d}", _member_config(base, str(head_dir), parameters), parameters)
         )
-    for path in pop.meshes:
-        if not (Path(path) / "head.json").is_file():
-            raise PopulationError(
-                f"population.meshes: {path} is not a head folder (no head.json); build it with "
-                "`mjxbite head build --mesh FILE --out FOLDER`"
-            )
-        members.append(HeadMember(Path(path).name, _member_config(base, str(path), {}), {}))
     return members
 
 

@@ -28,7 +28,7 @@ from mjxbite.optimize import (
 )
 from mjxbite.optimize.__main__ import main
 from mjxbite.optimize.samplers import CmaesSampler, SamplerStateError, restore
-from mjxbite.population import build_population, draw_parameters, head_shape, members_from
+from mjxbite.population import build_population, draw_parameters, head_shape, held_out_members, members_from
 from mjxbite.store import StoreError
 from mjxbite.store.evaluations import (
     EvaluationStore,
@@ -196,6 +196,37 @@ def test_a_population_that_varies_the_tissue_only_shares_the_base_head(tmp_path)
     assert [(m.config.head.source, m.config.head.young_pa) for m in again] == [
         (m.config.head.source, m.config.head.young_pa) for m in members
     ]
+
+
+def test_held_out_heads_are_the_last_drawn_kept_apart_with_their_own_tissue(tmp_path):
+    text = "[population]\nheads = 3\nyoung_pa = [3e4, 8e4]\n"
+    whole = build_population(parse_optimisation_config(text), tmp_path / "heads")
+    cfg = parse_optimisation_config(text + "hold_out = 2\n")
+    trained, held = build_population(cfg, tmp_path / "heads"), held_out_members(cfg, tmp_path / "heads")
+    assert [m.name for m in trained] == ["base", "head_00"] and [m.name for m in held] == [
+        "head_01",
+        "head_02",
+    ]
+    assert [m.config.head.young_pa for m in trained + held] == [m.config.head.young_pa for m in whole]
+    assert held_out_members(parse_optimisation_config(text), tmp_path / "heads") == []
+    assert "hold_out = 2" in optimisation_config_text(cfg)  # another split is another run
+    assert "hold_out" not in optimisation_config_text(parse_optimisation_config(text))  # old runs' hash
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [
+        (
+            "heads = 2\nhold_out = 3",
+            r"'population.hold_out' 3 must be an int from 1 to 'population.heads' \(2\)",
+        ),
+        ("heads = 2\nhold_out = 0", r"'population.hold_out' 0 must be an int from 1"),
+        ("heads = 2\nhold_out = 2\ninclude_base = false", "holds out every head: nothing is left"),
+    ],
+)
+def test_a_hold_out_that_leaves_nothing_or_exceeds_the_heads_is_refused(text, match):
+    with pytest.raises(ConfigError, match=match):
+        parse_optimisation_config(f"[population]\n{text}\n")
 
 
 def _generation(g: int, state: dict) -> Generation:
