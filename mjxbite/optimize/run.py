@@ -27,7 +27,7 @@ from mjxbite.config import (
     with_overrides,
 )
 from mjxbite.errors import Error
-from mjxbite.population import HeadMember, build_population, members_from
+from mjxbite.population import HeadMember, build_population, held_out_members, members_from
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 
 __all__ = [
@@ -260,6 +260,9 @@ def run_optimisation(
         members = members_from(cfg.sweep, stored_heads)
     else:
         members = build_population(cfg, heads_dir, say=echo)
+        if cfg.population.hold_out:
+            held = ", ".join(m.name for m in held_out_members(cfg, heads_dir))
+            echo(f"held out (built in {heads_dir}, not optimised over): {held}")
     scenes = [head_scene(m, opt) for m in members]
     eng, reason = select_engine(engine or cfg.sweep.run.engine, scenes[0], workers=workers)
     echo(reason)
