@@ -74,7 +74,9 @@ class CmaesSampler:
     bound but not onto it. ``"project"``: the search runs unbounded, each candidate is its draw clipped
     to the box, and the sampler is told ``value * (1 + |draw - candidate|^2)`` (a penalty growing with
     the distance outside, as in Hansen's boundary handling, so the mean comes back to the box): every
-    draw past a bound is a bite on it, and an optimum on a bound is reached exactly.
+    draw past a bound is a bite on it, and an optimum on a bound is reached exactly. The penalty is
+    relative, for values >= 0 (every objective metric and the infeasible/failed markers are): bites that
+    score 0 (e.g. no bone impulse) stay tied wherever they were drawn.
 
     Its state is the library's own serialisable attributes (``CMA.__getstate__``, plain arrays and
     numbers) plus what that leaves out or rounds: the Mersenne Twister state of its generator, and the
