@@ -40,7 +40,7 @@ from mjxbite.config import (
 )
 from mjxbite.optimize import run_optimisation
 from mjxbite.optimize.run import _simulate_generation, head_scene
-from mjxbite.population import build_population, held_out_members
+from mjxbite.population import split_population
 from mjxbite.presets import apply_sets
 from mjxbite.ranking import spread_for
 from mjxbite.schema import PARAMETER_NAMES
@@ -195,7 +195,7 @@ def robustness(
     from mjxbite.engines.select import select_engine
 
     heads_dir = out_dir / "robustness_population_heads"  # run_optimisation's <out stem>_heads
-    trained, held_out = build_population(train, heads_dir), held_out_members(train, heads_dir)
+    trained, held_out = split_population(train, heads_dir)
     heads = [*trained, *held_out]
     roles = ["train"] * len(trained) + ["held out"] * len(held_out)
     scenes = [head_scene(m, cfg.optimize) for m in heads]

@@ -31,8 +31,8 @@ __all__ = [
     "build_population",
     "draw_parameters",
     "head_shape",
-    "held_out_members",
     "members_from",
+    "split_population",
 ]
 
 
@@ -141,14 +141,23 @@ def _build_one(
 def build_population(
     cfg: OptimisationConfig, heads_dir: str | Path, *, say: Callable[[str], None] = lambda _m: None
 ) -> list[HeadMember]:
+    """The members the bites of ``cfg`` are optimised over (:func:`split_population`'s first list)."""
+    return split_population(cfg, heads_dir, say=say)[0]
+
+
+def split_population(
+    cfg: OptimisationConfig, heads_dir: str | Path, *, say: Callable[[str], None] = lambda _m: None
+) -> tuple[list[HeadMember], list[HeadMember]]:
     """Build the population of ``cfg`` into ``heads_dir`` (procedural heads only; the base head and the
     ``meshes`` folders are used where they are, and so is the base head for a member that differs from it
-    in material only) and return the members the bites are optimised over, base first: every drawn head
-    but the last ``population.hold_out`` (:func:`held_out_members`), then the meshes."""
+    in material only) and return (the members the bites are optimised over, base first: every drawn head
+    but the last ``population.hold_out``, then the meshes; those held-out heads, drawn with the others,
+    kept with the run, never optimised over: [] without ``hold_out``)."""
     pop = cfg.population
     members = [HeadMember("base", cfg.sweep, {})] if pop.include_base else []
     drawn = _drawn_members(cfg, Path(heads_dir), say)
-    members += drawn[: len(drawn) - (pop.hold_out or 0)]
+    kept = len(drawn) - (pop.hold_out or 0)
+    members += drawn[:kept]
     for path in pop.meshes:
         if not (Path(path) / "head.json").is_file():
             raise PopulationError(
@@ -156,16 +165,7 @@ def build_population(
                 "`mjxbite head build --mesh FILE --out FOLDER`"
             )
         members.append(HeadMember(Path(path).name, _member_config(cfg.sweep, str(path), {}), {}))
-    return members
-
-
-def held_out_members(
-    cfg: OptimisationConfig, heads_dir: str | Path, *, say: Callable[[str], None] = lambda _m: None
-) -> list[HeadMember]:
-    """The last ``population.hold_out`` drawn heads (built into ``heads_dir`` if they are not there yet):
-    drawn with the others, kept with the run, never optimised over; [] without ``hold_out``."""
-    drawn = _drawn_members(cfg, Path(heads_dir), say)
-    return drawn[len(drawn) - (cfg.population.hold_out or 0) :]
+    return members, drawn[kept:]
 
 
 def _drawn_members(cfg: OptimisationConfig, folder: Path, say: Callable[[str], None]) -> list[HeadMember]:

@@ -28,7 +28,7 @@ from mjxbite.optimize import (
 )
 from mjxbite.optimize.__main__ import main
 from mjxbite.optimize.samplers import CmaesSampler, SamplerStateError, restore
-from mjxbite.population import build_population, draw_parameters, head_shape, held_out_members, members_from
+from mjxbite.population import build_population, draw_parameters, head_shape, members_from, split_population
 from mjxbite.store import StoreError
 from mjxbite.store.evaluations import (
     EvaluationStore,
@@ -202,13 +202,14 @@ def test_held_out_heads_are_the_last_drawn_kept_apart_with_their_own_tissue(tmp_
     text = "[population]\nheads = 3\nyoung_pa = [3e4, 8e4]\n"
     whole = build_population(parse_optimisation_config(text), tmp_path / "heads")
     cfg = parse_optimisation_config(text + "hold_out = 2\n")
-    trained, held = build_population(cfg, tmp_path / "heads"), held_out_members(cfg, tmp_path / "heads")
+    trained, held = split_population(cfg, tmp_path / "heads")
     assert [m.name for m in trained] == ["base", "head_00"] and [m.name for m in held] == [
         "head_01",
         "head_02",
     ]
     assert [m.config.head.young_pa for m in trained + held] == [m.config.head.young_pa for m in whole]
-    assert held_out_members(parse_optimisation_config(text), tmp_path / "heads") == []
+    assert split_population(parse_optimisation_config(text), tmp_path / "heads")[1] == []
+    assert build_population(cfg, tmp_path / "heads") == trained
     assert "hold_out = 2" in optimisation_config_text(cfg)  # another split is another run
     assert "hold_out" not in optimisation_config_text(parse_optimisation_config(text))  # old runs' hash
 

@@ -27,7 +27,7 @@ from mjxbite.config import (
     with_overrides,
 )
 from mjxbite.errors import Error
-from mjxbite.population import HeadMember, build_population, held_out_members, members_from
+from mjxbite.population import HeadMember, members_from, split_population
 from mjxbite.schema import METRIC_NAMES, PARAMETER_NAMES, Status
 
 __all__ = [
@@ -259,9 +259,9 @@ def run_optimisation(
         stored_heads = json.loads(load_run_attrs(path)["heads_json"])
         members = members_from(cfg.sweep, stored_heads)
     else:
-        members = build_population(cfg, heads_dir, say=echo)
-        if cfg.population.hold_out:
-            held = ", ".join(m.name for m in held_out_members(cfg, heads_dir))
+        members, held_out = split_population(cfg, heads_dir, say=echo)
+        if held_out:
+            held = ", ".join(m.name for m in held_out)
             echo(f"held out (built in {heads_dir}, not optimised over): {held}")
     scenes = [head_scene(m, opt) for m in members]
     eng, reason = select_engine(engine or cfg.sweep.run.engine, scenes[0], workers=workers)
